@@ -1,0 +1,114 @@
+#include "model/thesis_dynamics.hpp"
+
+#include <Eigen/LU>
+#include <cmath>
+
+namespace trike {
+
+namespace {
+// The q-notation of Appendix B, Block B, computed once per call. Rear wheels
+// 2 and 3 share radius, mass and inertia (the thesis writes q7, q16, q26 with
+// wheel-2 values for both).
+struct ThesisQ {
+  double q1, q2, q3, q4, q5, q6, q7, q8, q9, q10, q11, q12, q13, q14, q16, q18, q26, q27, q28;
+  explicit ThesisQ(const TricycleParams& p) {
+    const double b_c = p.cm_to_front_m(), c = p.rear_axle_to_cm_m, l = p.track_width_m;
+    const double I = p.I_cm(), r1 = p.front_wheel_radius_m, r2 = p.rear_wheel_radius_m;
+    const double mw1 = p.front_wheel_mass_kg, mw2 = p.rear_wheel_mass_kg;
+    const double Iw1 = p.I_w1(), Iw2 = p.I_w2();
+    q1 = 1.0 / p.frame_mass_kg;
+    q2 = c * l / (2.0 * I);
+    q3 = (l / 2.0) * (l / 2.0) / I;
+    q4 = b_c * (l / 2.0) / I;
+    q5 = c * c / I;
+    q6 = q2;
+    q7 = r2 * r2 / (Iw2 + mw2 * r2 * r2);
+    q8 = q1 + q7;
+    q9 = c * b_c / I;
+    q10 = q1 - q9;
+    q11 = b_c * (l / 2.0) / I;
+    q12 = b_c * b_c / I;
+    q13 = r1 * r1 / (Iw1 + mw1 * r1 * r1);
+    q14 = q13 / r1;
+    const double q15 = mw1 * r1 / (Iw1 + mw1 * r1 * r1);
+    q16 = Iw2 / (Iw2 + mw2 * r2 * r2);
+    const double q17 = mw2 * r2;
+    q18 = Iw1 / (Iw1 + mw1 * r1 * r1);
+    const double q19 = mw1 * r1;
+    q26 = q17 / r2;  // = m_w2
+    q27 = q19 / r1;  // = m_w1
+    q28 = q15 / q14; // = m_w1
+  }
+};
+}  // namespace
+
+ThesisInverseDynamicsOutput thesis_inverse_dynamics(const TricycleParams& p, const ThesisInverseDynamicsInput& in) {
+  const ThesisQ q(p);
+  const double s = std::sin(in.steer_rad), co = std::cos(in.steer_rad);
+  const double m = p.frame_mass_kg, c = p.rear_axle_to_cm_m, l = p.track_width_m, b_c = p.cm_to_front_m();
+  const double r2 = p.rear_wheel_radius_m;
+  const double w = in.yaw_rate_radps, w2 = w * w, omega2 = in.omega2_radps;
+
+  // Eq. 3.56, unknowns (F_x1, F_y1, F_x2, F_y2 = F_y3, F_x3). Rows: frame x and
+  // y (3.46, 3.47 with 3.55); rolling of rear wheel 2; lateral no-slip of the
+  // rear axle; rolling of rear wheel 3. Row 5, column 2 is q4 cos - q1 sin as
+  // in Appendix B and INVDYN.C; eq. 3.56 prints -q1 sin - q4 cos (ERRATA E3).
+  Eigen::Matrix<double, 5, 5> A;
+  A << co, -s, 1.0, 0.0, 1.0,                                                 //
+      s, co, 0.0, 2.0, 0.0,                                                   //
+      q.q1 * co - q.q4 * s, -q.q1 * s - q.q4 * co, q.q3 + q.q8, 2.0 * q.q2, q.q1 - q.q3,  //
+      q.q10 * s, q.q10 * co, q.q6, 2.0 * (q.q1 + q.q5), -q.q6,                //
+      q.q1 * co + q.q4 * s, q.q4 * co - q.q1 * s, q.q1 - q.q3, -2.0 * q.q2, q.q3 + q.q8;
+  Eigen::Matrix<double, 5, 1> rhs;
+  rhs << m * in.accel_body_mps2.x(), m * in.accel_body_mps2.y(), -c * w2, r2 * omega2 * w + (l / 2.0) * w2, -c * w2;
+
+  ThesisInverseDynamicsOutput out;
+  const Eigen::FullPivLU<Eigen::Matrix<double, 5, 5>> lu(A);
+  if (!lu.isInvertible()) return out;  // solved = false
+  const Eigen::Matrix<double, 5, 1> f = lu.solve(rhs);
+  const double Fx1 = f(0), Fy1 = f(1), Fx2 = f(2), Fy2 = f(3), Fx3 = f(4), Fy3 = Fy2;  // eq. 3.55
+  out.solved = f.allFinite();
+
+  // Eq. 3.57.
+  const double tau_numerator = (q.q1 + q.q13 + q.q12 * s * s) * Fx1 + (q.q12 * s * co) * Fy1 +
+                               (q.q1 * co - q.q11 * s) * Fx2 + 2.0 * q.q10 * s * Fy2 + (q.q1 * co + q.q11 * s) * Fx3 -
+                               b_c * co * w2;
+  out.drive_torque_Nm = tau_numerator / q.q14;
+
+  // Eq. 3.58. The F_x3 term of G_y1 is -q27 (q1 sin - q11 cos) as in
+  // INVDYN.C; eqs. 3.58 and Appendix B print "+ q11 cos" (ERRATA E4).
+  // G_x1 = q28 (numerator of 3.57) + q18 F_x1, term by term as printed.
+  const double Gx1 = q.q28 * tau_numerator + q.q18 * Fx1;
+  const double Gy1 = q.q27 * q.q12 * s * co * Fx1 + (1.0 + q.q1 * q.q27 + q.q12 * q.q27 * co * co) * Fy1 -
+                     q.q27 * (q.q1 * s + q.q11 * co) * Fx2 + 2.0 * q.q27 * q.q10 * co * Fy2 -
+                     q.q27 * (q.q1 * s - q.q11 * co) * Fx3 + q.q27 * b_c * w2 * s;
+  const double Gx2 = q.q16 * Fx2;
+  const double Gy2 = Fy2 + q.q26 * r2 * omega2 * w;
+  const double Gx3 = q.q16 * Fx3;
+  const double Gy3 = Fy3 + q.q26 * r2 * omega2 * w + p.rear_wheel_mass_kg * l * w2;
+
+  out.forces.reaction_N = {Vec2(Fx1, Fy1), Vec2(Fx2, Fy2), Vec2(Fx3, Fy3)};
+  out.forces.friction_N = {Vec2(Gx1, Gy1), Vec2(Gx2, Gy2), Vec2(Gx3, Gy3)};
+  out.solved = out.solved && std::isfinite(out.drive_torque_Nm);
+  return out;
+}
+
+ThesisAccelerations thesis_forward_dynamics(const TricycleParams& p, double drive_torque_Nm, const WheelForces& f,
+                                            double steer_rad) {
+  const double s = std::sin(steer_rad), co = std::cos(steer_rad);
+  const double m = p.frame_mass_kg, c = p.rear_axle_to_cm_m, half_l = p.half_track_m(), b_c = p.cm_to_front_m();
+  const Vec2 F1 = f.reaction_N[0], F2 = f.reaction_N[1], F3 = f.reaction_N[2];
+  const double front_x_body = F1.x() * co - F1.y() * s;  // front reaction in the body frame
+  const double front_y_body = F1.x() * s + F1.y() * co;
+  ThesisAccelerations a;
+  a.accel_body_mps2 = Vec2((F2.x() + F3.x() + front_x_body) / m,   // eq. 3.46
+                           (F2.y() + F3.y() + front_y_body) / m);  // eq. 3.47
+  // Eq. 3.48 with the moment signs of Appendix B (ERRATA E2).
+  a.yaw_accel_radps2 = (b_c * front_y_body - half_l * F2.x() + half_l * F3.x() - c * (F2.y() + F3.y())) / p.I_cm();
+  a.wheel_accel_radps2 = {(drive_torque_Nm - f.friction_N[0].x() * p.front_wheel_radius_m) / p.I_w1(),  // eq. 3.51
+                          -f.friction_N[1].x() * p.rear_wheel_radius_m / p.I_w2(),                      // eq. 3.54
+                          -f.friction_N[2].x() * p.rear_wheel_radius_m / p.I_w2()};
+  return a;
+}
+
+}  // namespace trike

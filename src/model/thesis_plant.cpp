@@ -1,0 +1,96 @@
+#include "model/thesis_plant.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "model/kinematics.hpp"
+#include "model/numerical_fault.hpp"
+#include "model/thesis_dynamics.hpp"
+
+namespace trike {
+
+ThesisPlant::ThesisPlant(const TricycleParams& robot, const SteeringServoParams& servo,
+                         const ThesisLoopOptions& options, const Vec2& start_position_m, double start_heading_rad)
+    : robot_(robot),
+      servo_(servo),
+      options_(options),
+      start_position_m_(start_position_m),
+      position_m_(start_position_m),
+      body_accumulated_m_(Vec2::Zero()),
+      heading_rad_(start_heading_rad),
+      rolling_velocity_body_mps_(Vec2::Zero()) {}
+
+PlanarState ThesisPlant::state() const {
+  PlanarState s;
+  s.position_m = position_m_;
+  s.heading_rad = heading_rad_;
+  s.velocity_mps = body_to_world(heading_rad_) * rolling_velocity_body_mps_;
+  s.yaw_rate_radps = yaw_rate_radps_;
+  s.steer_rad = steer_rad_;
+  s.steer_rate_radps = steer_rate_radps_;
+  s.wheel_rate_radps = wheel_rate_radps_;
+  return s;
+}
+
+StepReport ThesisPlant::advance(const ControlOutput& control, double dt) {
+  // 1. Steering servo, TRAJ.C's update order and integration.
+  const double steer_cmd = control.actuation.steer_cmd_rad;
+  if (servo_.mode == SteeringMode::Ideal) {
+    steer_rate_radps_ = (steer_cmd - steer_rad_) / dt;  // recorded only; the loop has J_w1 = 0
+    steer_rad_ = steer_cmd;
+  } else {
+    const double J = robot_.J_w1();
+    const double steer_accel = servo_.torque_Nm(steer_cmd, steer_rad_, steer_rate_radps_, J) / J;
+    steer_rate_radps_ += steer_accel * dt;
+    steer_rad_ += steer_rate_radps_ * dt + 0.5 * steer_accel * dt * dt;
+  }
+
+  // 2. Block B at the new steering angle, fed the controller's resolved
+  // acceleration and Block A outputs (TRAJ.C calls invdyn(ax, ay, ohm2, dqk, del)).
+  const ThesisInverseDynamicsInput in{control.accel_cmd_body_mps2, control.block_a.omega2_radps,
+                                      control.block_a.yaw_rate_radps, steer_rad_};
+  const ThesisInverseDynamicsOutput inv = thesis_inverse_dynamics(robot_, in);
+  if (!inv.solved) throw NumericalFault("thesis loop: the 5x5 system of eq. 3.56 is singular at delta = " +
+                                        std::to_string(steer_rad_) + " rad");
+
+  // 3. Block C: returns the commanded acceleration by construction.
+  const ThesisAccelerations acc = thesis_forward_dynamics(robot_, inv.drive_torque_Nm, inv.forces, steer_rad_);
+
+  // 4. Wheel rates: Block A's rates plus one Euler step of Block C's.
+  const std::array<double, 3> block_a_rates{control.block_a.omega1_radps, control.block_a.omega2_radps,
+                                            control.block_a.omega3_radps};
+  for (int i = 0; i < 3; ++i) wheel_rate_radps_[i] = block_a_rates[i] + acc.wheel_accel_radps2[i] * dt;
+
+  // 5. forkin(): yaw rate from the rear wheels, velocity from the front wheel,
+  // yaw acceleration from the rear-axle lateral constraint (eq. 3.42).
+  const BodyTwist twist =
+      forward_kinematics_block_d(robot_, wheel_rate_radps_[0], wheel_rate_radps_[1], wheel_rate_radps_[2], steer_rad_);
+  yaw_rate_radps_ = twist.yaw_rate_radps;
+  const double w = yaw_rate_radps_;
+  const double yaw_accel = (acc.accel_body_mps2.y() - robot_.half_track_m() * w * w -
+                            robot_.rear_wheel_radius_m * wheel_rate_radps_[1] * w) /
+                           robot_.rear_axle_to_cm_m;
+  rolling_velocity_body_mps_ = twist.velocity_mps;
+
+  // 6. v += a dt, then position and heading (TRAJ.C).
+  const Vec2 a = acc.accel_body_mps2;
+  const Vec2 loop_velocity = rolling_velocity_body_mps_ + a * dt;
+  const Vec2 body_step = loop_velocity * dt + 0.5 * a * dt * dt;
+  heading_rad_ += w * dt + 0.5 * yaw_accel * dt * dt;
+  if (options_.position == ThesisPositionIntegration::LiteralBody) {
+    body_accumulated_m_ += body_step;
+    position_m_ = body_to_world(heading_rad_) * body_accumulated_m_ + start_position_m_;
+  } else {
+    position_m_ += body_to_world(heading_rad_) * body_step;
+  }
+
+  if (!position_m_.allFinite() || !std::isfinite(heading_rad_) || !rolling_velocity_body_mps_.allFinite())
+    throw NumericalFault("thesis loop: non-finite state");
+
+  StepReport report;
+  report.applied_drive_torque_Nm = inv.drive_torque_Nm;
+  report.forces = inv.forces;
+  return report;
+}
+
+}  // namespace trike

@@ -1,0 +1,52 @@
+#pragma once
+// The thesis loop plant: Appendix D's simulation loop (TRAJ.C / OBSK.C),
+// re-implemented in double precision with its order of updates:
+//
+//   1. steering servo: ideal (delta = delta_r) or TRAJ.C's PD step
+//        delta-ddot = (k_s (delta_r - delta) - b_s delta-dot) / J_w1
+//        delta-dot += delta-ddot dt;  delta += delta-dot dt + delta-ddot dt^2/2
+//   2. Block B with the controller's resolved acceleration a and Block A
+//      outputs (omega_2, theta-dot) at the new delta -> F, G, tau_1
+//   3. Block C -> a (= commanded, by construction), theta-ddot, omega-dot_i
+//   4. omega_i = omega_i(Block A) + omega-dot_i dt
+//   5. forkin() (Block D): theta-dot from the rear wheels, v from omega_1, delta
+//   6. v += a dt; position += v dt + a dt^2/2; theta += theta-dot dt + theta-ddot dt^2/2
+//
+// The plant's reported velocity is the forkin() velocity of step 5 (the
+// rolling velocity); the "+= a dt" of step 6 is the part the controller adds
+// back itself (controller/thesis_controller.hpp), so that the loop's velocity
+// is reproduced exactly while the controller stays plant-agnostic.
+// Quirks and departures are listed in src/model/ERRATA.md.
+
+#include "controller/steering_servo.hpp"
+#include "runner/plant.hpp"
+#include "scene/scene.hpp"
+
+namespace trike {
+
+class ThesisPlant : public Plant {
+ public:
+  ThesisPlant(const TricycleParams& robot, const SteeringServoParams& servo, const ThesisLoopOptions& options,
+              const Vec2& start_position_m, double start_heading_rad);
+
+  std::string name() const override { return "thesis"; }
+  PlanarState state() const override;
+  StepReport advance(const ControlOutput& control, double dt_s) override;
+
+ private:
+  TricycleParams robot_;
+  SteeringServoParams servo_;
+  ThesisLoopOptions options_;
+  Vec2 start_position_m_;
+  // Loop variables of TRAJ.C, double precision.
+  Vec2 position_m_;                 // X, Y (world)
+  Vec2 body_accumulated_m_;         // x, y of the literal body-frame accumulation
+  double heading_rad_;              // qk
+  Vec2 rolling_velocity_body_mps_;  // vx, vy after forkin()
+  double yaw_rate_radps_ = 0.0;     // dqk after forkin()
+  double steer_rad_ = 0.0;          // del
+  double steer_rate_radps_ = 0.0;   // ddel
+  std::array<double, 3> wheel_rate_radps_{0, 0, 0};  // ohm1..3
+};
+
+}  // namespace trike

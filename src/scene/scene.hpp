@@ -1,0 +1,93 @@
+#pragma once
+// A scene: everything one run needs, loaded from a TOML file (scenes/*.toml).
+// Keys are documented in scenes/README.md; unknown keys are an error.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "controller/impedance.hpp"
+#include "controller/repulsion.hpp"
+#include "controller/steering_servo.hpp"
+#include "model/planar_state.hpp"
+#include "model/tricycle_params.hpp"
+
+namespace trike {
+
+struct Obstacle {
+  Vec2 center_m = Vec2::Zero();  // world frame
+  double radius_m = 1.0;
+  double height_m = 0.5;         // used by Bullet and the renderer
+};
+
+// Options of the thesis loop plant (src/model/thesis_plant.hpp).
+enum class ThesisPositionIntegration {
+  World,        // integrate the world-frame velocity (consistent with the text; default)
+  LiteralBody,  // TRAJ.C as printed: accumulate body-frame x, y, rotate by the current heading
+};
+struct ThesisLoopOptions {
+  ThesisPositionIntegration position = ThesisPositionIntegration::World;
+};
+
+struct ExactPlantOptions {
+  double substep_s = 0.001;  // RK4 step inside each control period
+};
+
+enum class WheelShape { Sphere, Cylinder };
+struct BulletSettings {
+  double physics_step_s = 0.001;
+  int solver_iterations = 50;
+  double friction = 1.0;           // Coulomb coefficient, wheels on ground
+  WheelShape wheel_shape = WheelShape::Sphere;
+  double cm_height_m = 0.15;       // frame CM above the ground
+  double obstacle_height_m = 0.5;  // default for obstacles without height_m
+};
+
+enum class SensorKind { Exact, Raycast };
+struct SensorSettings {
+  SensorKind kind = SensorKind::Exact;
+  int rays = 24;
+  double range_m = 6.0;
+  double noise_std_m = 0.0;  // Gaussian range noise (raycast)
+  unsigned seed = 1;
+};
+
+// Expected outcome of a run ([expect]); checked by tests and by batch runs.
+struct Range {
+  double lo = 0.0, hi = 0.0;
+  bool contains(double v) const { return v >= lo && v <= hi; }
+};
+struct Expectations {
+  std::optional<std::string> outcome;
+  std::optional<Range> reach_time_s;
+  std::optional<Range> min_clearance_m;
+};
+
+struct Scene {
+  std::string name;
+  std::string description;
+  std::string source_path;  // file it was loaded from ("" when built in code)
+
+  double duration_s = 120.0;
+  double control_period_s = 0.01;
+
+  Vec2 start_position_m = Vec2(1.0, 1.0);
+  double start_heading_deg = 0.0;
+  Vec2 goal_position_m = Vec2(10.0, 10.0);
+  double goal_tolerance_m = 0.1;
+
+  ImpedanceGains attraction;
+  SteeringServoParams steering;
+  RepulsionParams repulsion;
+  std::vector<Obstacle> obstacles;
+  TricycleParams robot;
+
+  ThesisLoopOptions thesis;
+  ExactPlantOptions exact;
+  BulletSettings bullet;
+  SensorSettings sensor;
+
+  Expectations expect;
+};
+
+}  // namespace trike

@@ -1,0 +1,23 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# trike_add_test(NAME SOURCES... LIBS ...): one GoogleTest executable, its
+# tests discovered into ctest. TRIKE_SOURCE_DIR lets tests find scenes/.
+function(trike_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main trike_warnings)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(${name} PRIVATE TRIKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             TRIKE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+# One line per test executable, grouped by area.
+trike_add_test(model_test SOURCES model_test.cpp LIBS trike_model)
+trike_add_test(controller_test SOURCES controller_test.cpp LIBS trike_controller)
+trike_add_test(thesis_loop_test SOURCES thesis_loop_test.cpp LIBS trike_controller)
+
+if(TRIKE_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
