@@ -1,0 +1,91 @@
+#pragma once
+// The runner: drives a plant with the thesis controller (closed loop) or with
+// a command schedule (open loop), classifies how the run ends, and measures it.
+//
+// Closed loop, per control period k (t_k = k dt_c):
+//   state  = plant.state()                 (checked finite: else "diverged")
+//   points = sensor.sense(state)
+//   out    = controller.update(state, points)
+//   outcome checks on state (collided, reached, trapped, timeout, in that order)
+//   record the row for t_k
+//   if an outcome was reached: stop; else report = plant.advance(out, dt_c)
+// The first row is the initial state at t = 0; a row's actuation and forces
+// are the ones applied over [t_k, t_k + dt_c]. The last row (the one at which
+// the run ended) carries what the controller commands there, which is not
+// applied: its drive torque is the commanded one and its forces are Block B's.
+// A NumericalFault from the plant ends the run as "diverged" with its reason;
+// the rows stay those with finite states.
+
+#include <map>
+#include <nlohmann/json_fwd.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "controller/thesis_controller.hpp"
+#include "runner/command_file.hpp"
+#include "runner/obstacle_sensor.hpp"
+#include "runner/outcome.hpp"
+#include "runner/plant.hpp"
+#include "runner/plant_factory.hpp"
+#include "scene/scene.hpp"
+
+namespace trike {
+
+// One row of trajectory.csv.
+struct RunRecord {
+  double t_s = 0.0;
+  PlanarState state;
+  Actuation command;                          // steer_cmd_rad from here
+  double drive_torque_Nm = 0.0;               // tau_1 applied by the plant (commanded on the last row)
+  std::optional<WheelForces> forces;          // plant's own F, G if modelled, else Block B's; none open loop
+  std::optional<Vec2> accel_cmd_world_mps2;   // controller's resolved acceleration (A_T, A_Q); none open loop
+  std::optional<double> clearance_m;          // footprint to nearest obstacle surface; none without obstacles
+  std::optional<SensedPoint> sensed;          // nearest sensed obstacle point, if any
+  std::map<std::string, double> extras;       // StepReport::extras of the plant
+};
+
+struct RunSummary {
+  std::string plant;                      // Plant::name()
+  Outcome outcome = Outcome::Timeout;
+  std::optional<std::string> reason;      // why it ended (null when reached)
+  std::optional<double> reach_time_s;     // time of the first |CM - goal| <= tolerance
+  std::optional<double> min_clearance_m;  // over all rows; null without obstacles
+  double path_length_m = 0.0;             // sum of |CM displacement| between rows
+  double final_position_error_m = 0.0;    // |CM - goal| at the last row
+  double max_abs_drive_torque_Nm = 0.0;   // over the applied torques
+  int steps = 0;                          // plant.advance() calls
+  double simulated_time_s = 0.0;          // t of the last row
+};
+
+struct RunResult {
+  std::vector<RunRecord> rows;
+  RunSummary summary;
+};
+
+// Limits of a run besides the scene's duration.
+struct RunOptions {
+  TrappedCriterion trapped;
+  // A state whose speed or distance from the origin exceeds these is
+  // "exploding" and ends the run as diverged.
+  double max_speed_mps = 1.0e3;
+  double max_distance_m = 1.0e6;
+};
+
+RunResult run_closed_loop(const Scene& scene, Plant& plant, ObstacleSensor& sensor, ThesisController& controller,
+                          const RunOptions& options = {});
+
+// Open loop: each period the ControlOutput carries only the schedule's
+// actuation (all other fields default). The run ends at the scene's duration
+// or the schedule's last row, whichever is earlier ("timeout"), or earlier on
+// collided, reached, trapped or diverged as in the closed loop.
+RunResult run_open_loop(const Scene& scene, Plant& plant, ObstacleSensor& sensor, const CommandSchedule& schedule,
+                        const RunOptions& options = {});
+
+// Writes DIR/trajectory.csv, DIR/summary.json and DIR/scene.toml (each to a
+// temporary file in DIR, then renamed), creating DIR if needed. `settings`
+// becomes summary.json's "settings". Throws std::runtime_error on I/O failure.
+void write_run_dir(const std::string& dir, const Scene& scene, const RunResult& result,
+                   const nlohmann::json& settings);
+
+}  // namespace trike
