@@ -48,6 +48,9 @@ struct ControllerParams {
 
 struct ControlOutput {
   Actuation actuation;                           // tau_1 and delta_r
+  // True when only `actuation` is meaningful (open-loop replay of a command
+  // file); the fields below are then left at their defaults.
+  bool open_loop = false;
   Vec2 attraction_accel_world_mps2 = Vec2::Zero();  // eq. 4.1 term
   Vec2 repulsion_accel_world_mps2 = Vec2::Zero();   // F_r / M
   Vec2 accel_cmd_world_mps2 = Vec2::Zero();      // A_T, A_Q (sum)

@@ -202,3 +202,32 @@ TEST(ThesisLoop, IdealSteeringIsQuasiStraightRealisticIsCurved) {
 
 }  // namespace
 }  // namespace trike
+
+namespace trike {
+namespace {
+
+// Open loop (replay): the plant turns the applied tau_1 into the thesis
+// model's acceleration itself. On a straight line the loop's quirk shows as
+// in closed loop: each period adds a dt through forkin() and a dt through
+// v += a dt, so after n periods from rest the rolling speed is (2n - 1) a dt
+// with a = tau_1 / (r_w1 M_eff), M_eff = 23.3 kg (tests/model_test.cpp).
+TEST(ThesisLoop, OpenLoopStraightLineFollowsTheLoopsDoubleCount) {
+  const TricycleParams robot;
+  SteeringServoParams servo;
+  servo.mode = SteeringMode::Ideal;
+  ThesisPlant plant(robot, servo, ThesisLoopOptions{}, Vec2(0, 0), 0.0);
+  ControlOutput u;
+  u.open_loop = true;
+  u.actuation.drive_torque_Nm = 0.5;
+  u.actuation.steer_cmd_rad = 0.0;
+  const double dt = 0.01, a = 0.5 / (0.07 * 23.3);
+  const int n = 100;
+  StepReport last;
+  for (int k = 0; k < n; ++k) last = plant.advance(u, dt);
+  EXPECT_TRUE(test::Near(plant.state().velocity_mps.x(), (2 * n - 1) * a * dt, 1e-12));
+  EXPECT_TRUE(test::Near(last.applied_drive_torque_Nm, 0.5, 1e-12));  // Block B returns the applied torque
+  EXPECT_NEAR(plant.state().velocity_mps.y(), 0.0, 1e-15);
+}
+
+}  // namespace
+}  // namespace trike

@@ -32,9 +32,32 @@ PlanarState ThesisPlant::state() const {
   return s;
 }
 
-StepReport ThesisPlant::advance(const ControlOutput& control, double dt) {
+ControlOutput ThesisPlant::open_loop_control(const Actuation& actuation, double steer_before_rad, double dt) const {
+  ControlOutput u;
+  u.open_loop = true;
+  u.actuation = actuation;
+  const Vec2 loop_velocity = rolling_velocity_body_mps_ + last_accel_body_mps2_ * dt;
+  u.block_a = inverse_kinematics(robot_, loop_velocity);
+  const double b = robot_.wheelbase_m, c = robot_.rear_axle_to_cm_m;
+  const double d = steer_rad_, d_dot = (steer_rad_ - steer_before_rad) / dt;
+  const double rolling_speed = robot_.front_wheel_radius_m * u.block_a.omega1_radps;
+  const Vec2 e(std::cos(d), (c / b) * std::sin(d)), e_prime(-std::sin(d), (c / b) * std::cos(d));
+  const double w = u.block_a.yaw_rate_radps;
+  const Vec2 a0 = rolling_speed * d_dot * e_prime + w * Vec2(-loop_velocity.y(), loop_velocity.x());
+  auto torque_for = [&](const Vec2& a) {
+    return thesis_inverse_dynamics(robot_, {a, u.block_a.omega2_radps, w, d}).drive_torque_Nm;
+  };
+  const double tau_at_a0 = torque_for(a0), tau_per_u_dot = torque_for(a0 + e) - tau_at_a0;
+  if (!(std::abs(tau_per_u_dot) > 0.0) || !std::isfinite(tau_per_u_dot))
+    throw NumericalFault("thesis loop (open loop): drive torque does not move the robot at delta = " + std::to_string(d));
+  u.accel_cmd_body_mps2 = a0 + ((actuation.drive_torque_Nm - tau_at_a0) / tau_per_u_dot) * e;
+  return u;
+}
+
+StepReport ThesisPlant::advance(const ControlOutput& closed_loop_control, double dt) {
   // 1. Steering servo, TRAJ.C's update order and integration.
-  const double steer_cmd = control.actuation.steer_cmd_rad;
+  const double steer_cmd = closed_loop_control.actuation.steer_cmd_rad;
+  const double steer_before = steer_rad_;
   if (servo_.mode == SteeringMode::Ideal) {
     steer_rate_radps_ = (steer_cmd - steer_rad_) / dt;  // recorded only; the loop has J_w1 = 0
     steer_rad_ = steer_cmd;
@@ -44,6 +67,10 @@ StepReport ThesisPlant::advance(const ControlOutput& control, double dt) {
     steer_rate_radps_ += steer_accel * dt;
     steer_rad_ += steer_rate_radps_ * dt + 0.5 * steer_accel * dt * dt;
   }
+
+  const ControlOutput control = closed_loop_control.open_loop
+                                    ? open_loop_control(closed_loop_control.actuation, steer_before, dt)
+                                    : closed_loop_control;
 
   // 2. Block B at the new steering angle, fed the controller's resolved
   // acceleration and Block A outputs (TRAJ.C calls invdyn(ax, ay, ohm2, dqk, del)).
@@ -74,6 +101,7 @@ StepReport ThesisPlant::advance(const ControlOutput& control, double dt) {
 
   // 6. v += a dt, then position and heading (TRAJ.C).
   const Vec2 a = acc.accel_body_mps2;
+  last_accel_body_mps2_ = a;
   const Vec2 loop_velocity = rolling_velocity_body_mps_ + a * dt;
   const Vec2 body_step = loop_velocity * dt + 0.5 * a * dt * dt;
   heading_rad_ += w * dt + 0.5 * yaw_accel * dt * dt;

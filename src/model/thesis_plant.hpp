@@ -17,6 +17,17 @@
 // back itself (controller/thesis_controller.hpp), so that the loop's velocity
 // is reproduced exactly while the controller stays plant-agnostic.
 // Quirks and departures are listed in src/model/ERRATA.md.
+//
+// Open loop (ControlOutput::open_loop, replay of tau_1 and delta_r): there is
+// no controller to carry v += a dt or to supply the resolved acceleration, so
+// the plant does both itself: Block A is fed its own loop velocity
+// v + a_prev dt, and the acceleration is the one the thesis model assigns to
+// the applied tau_1 and the servo's delta-dot. Differentiating the rolling
+// velocity v = u e(delta), e = (cos delta, (c/b) sin delta), u = r_w1 omega_1:
+//   a = u-dot e(delta) + u delta-dot e'(delta) + theta-dot k x v,
+// with u-dot the one unknown; tau_1 from Block B is affine in a, hence in
+// u-dot, so two Block B evaluations give u-dot. Steps 2-6 then run as in the
+// closed loop, and Block B returns the applied tau_1 by construction.
 
 #include "controller/steering_servo.hpp"
 #include "runner/plant.hpp"
@@ -47,6 +58,10 @@ class ThesisPlant : public Plant {
   double steer_rad_ = 0.0;          // del
   double steer_rate_radps_ = 0.0;   // ddel
   std::array<double, 3> wheel_rate_radps_{0, 0, 0};  // ohm1..3
+  Vec2 last_accel_body_mps2_ = Vec2::Zero();          // a of the last step (open loop carries it)
+
+  // The controller-side quantities of an open-loop step (see above).
+  ControlOutput open_loop_control(const Actuation& actuation, double steer_before_rad, double dt_s) const;
 };
 
 }  // namespace trike
