@@ -1,1 +1,11 @@
-# filled in by its area
+# The Bullet world: multibody tricycle, obstacles, contact readout, range ring.
+add_library(trike_bullet
+  bullet_world.cpp
+  tricycle_multibody.cpp
+  bullet_plant.cpp
+  range_ring.cpp
+)
+target_include_directories(trike_bullet PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
+target_link_libraries(trike_bullet
+  PUBLIC trike_model trike_controller PkgConfig::BULLET nlohmann_json::nlohmann_json
+  PRIVATE trike_warnings)

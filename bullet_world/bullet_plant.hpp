@@ -1,0 +1,101 @@
+#pragma once
+// The Bullet plant: the scene's tricycle as a btMultiBody on the ground among
+// the scene's obstacles (bullet_world.hpp, tricycle_multibody.hpp), driven by
+// the controller's actuation.
+//
+// Each control period of dt runs dt / physics_step_s physics steps; before
+// each step the drive torque tau_1 is added to the front wheel joint (Bullet
+// clears joint torques after every step) and the steering servo acts:
+//   ideal:     an implicit btMultiBodyJointMotor with position gain 1 and
+//              velocity gain 1, i.e. the fork's target rate is
+//              (delta_r - delta)/h, so delta reaches delta_r in one physics
+//              step h (the thesis's J_w1 = 0 servo, up to one step);
+//   realistic: the steering torque k_s (delta_r - delta) - b_s delta-dot of
+//              SteeringServoParams::torque_Nm on the fork joint. Bullet's
+//              explicit joint torque is stable only while the servo's fast
+//              pole p = (b_s + sqrt(b_s^2 - 4 J k_s)) / (2 J) (|p| = sqrt(k_s/J)
+//              when underdamped) keeps p h below about 2 (DESIGN.md, Bullet
+//              notes); the constructor demands p h <= 1 and throws InputError
+//              otherwise.
+//
+// state(): the frame CM (the analytic plants' origin) position and velocity
+// in the plane, heading (continuous, unwrapped), yaw rate, steering angle
+// and rate, wheel joint rates.
+//
+// StepReport:
+//   forces.friction_N (G): the ground's friction force on each wheel from the
+//     contact manifolds, averaged over the period's physics steps; front
+//     wheel in its wheel frame (rotated by delta), rear wheels in the body
+//     frame, as WheelForces. Horizontal part only (the normal force is in the
+//     extras).
+//   forces.reaction_N (F): the force each wheel exerts on the frame, from
+//     the wheel's planar Newton equation m_wi a_i = G_i - F_i with a_i the
+//     wheel centre's period-averaged acceleration (eqs. 3.49, 3.52 of the
+//     thesis's free-body split), same frames as G.
+//   extras (sorted by name in the trajectory):
+//     accel_real_x_mps2, accel_real_y_mps2    realized CM acceleration over the period, world
+//     blockb_Gx{i}_N, blockb_Gy{i}_N          Block B's G for the same period (controller's prediction)
+//     contact_normal{i}_N                     ground normal force on wheel i, period average
+//     slip_long{i}_mps, slip_lat{i}_mps       contact-point slip at the end of the period
+//     wheel{i}_angle_rad                      wheel spin angle (renderer)
+//     cm_height_m, roll_rad, pitch_rad        3-D pose of the frame
+//   with i = 1 (front), 2 (left rear), 3 (right rear).
+
+#include <nlohmann/json.hpp>
+
+#include <memory>
+
+#include "bullet_world/bullet_world.hpp"
+#include "bullet_world/tricycle_multibody.hpp"
+#include "controller/steering_servo.hpp"
+#include "runner/plant.hpp"
+#include "scene/scene.hpp"
+
+namespace trike {
+
+// Limits beyond which the state counts as exploding (NumericalFault).
+constexpr double kMaxPlausibleSpeed_mps = 100.0;
+constexpr double kMaxPlausibleCmHeightChange_m = 1.0;
+
+class BulletPlant : public Plant {
+ public:
+  explicit BulletPlant(const Scene& scene);
+  ~BulletPlant() override;
+
+  std::string name() const override { return "bullet"; }
+  PlanarState state() const override;
+  StepReport advance(const ControlOutput& control, double dt_s) override;
+
+  // Every setting the plant runs with, for summary.json "settings".
+  nlohmann::json settings_json() const;
+
+  // The engine, for sensors, tests and benchmarks.
+  BulletWorld& world() { return *world_; }
+  TricycleMultiBody& tricycle() { return *tricycle_; }
+  const TricycleMultiBody& tricycle() const { return *tricycle_; }
+  double time_s() const { return time_s_; }
+
+  // One physics step under the given actuation (what advance() repeats).
+  void physics_step(const Actuation& actuation);
+
+ private:
+  void check_finite() const;
+
+  TricycleParams params_;
+  SteeringServoParams servo_;
+  BulletSettings settings_;
+  std::unique_ptr<BulletWorld> world_;
+  std::unique_ptr<TricycleMultiBody> tricycle_;
+  std::unique_ptr<btMultiBodyJointMotor> steering_motor_;  // ideal servo only
+  double start_cm_height_m_ = 0.0;
+  double time_s_ = 0.0;
+  double heading_unwrapped_rad_ = 0.0;
+};
+
+// Fast pole of the realistic steering servo, 1/s (see BulletPlant).
+double steering_servo_fast_pole_per_s(const SteeringServoParams& servo, double steer_inertia_kgm2);
+
+// settings_json() without building a world: for reporting a scene's settings.
+nlohmann::json bullet_settings_json(const Scene& scene);
+
+}  // namespace trike

@@ -1,0 +1,130 @@
+#include "bullet_world/range_ring.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "scene/input_error.hpp"
+
+namespace trike {
+
+std::optional<double> ray_vertical_cylinder(const Eigen::Vector3d& origin_m, const Eigen::Vector3d& dir,
+                                            double max_range_m, const VerticalCylinder& cyl) {
+  const Vec2 p = origin_m.head<2>() - cyl.center_m;  // origin relative to the axis
+  const Vec2 q = dir.head<2>();
+  const double R = cyl.radius_m, H = cyl.height_m;
+  const double c = p.squaredNorm() - R * R;  // < 0: origin inside the infinite cylinder
+  if (c <= 0.0 && origin_m.z() >= 0.0 && origin_m.z() <= H) return 0.0;
+
+  std::optional<double> best;
+  auto consider = [&](double t) {
+    if (t >= 0.0 && t <= max_range_m && (!best || t < *best)) best = t;
+  };
+  // Side: |p + t q|^2 = R^2, i.e. a t^2 + 2 b t + c = 0. The entry root is
+  // written as c / (-b + sqrt(b^2 - a c)), which avoids cancellation.
+  const double a = q.squaredNorm(), b = p.dot(q);
+  if (c > 0.0 && b < 0.0 && a > 0.0) {
+    const double disc = b * b - a * c;
+    if (disc >= 0.0) {
+      const double t = c / (-b + std::sqrt(disc));
+      const double z = origin_m.z() + t * dir.z();
+      if (z >= 0.0 && z <= H) consider(t);
+    }
+  }
+  // Top cap z = H, reached from above.
+  if (origin_m.z() > H && dir.z() < 0.0) {
+    const double t = (H - origin_m.z()) / dir.z();
+    if ((p + t * q).squaredNorm() <= R * R) consider(t);
+  }
+  return best;
+}
+
+std::optional<RayHit> CylinderRayCaster::cast(const Eigen::Vector3d& origin_m, const Eigen::Vector3d& dir,
+                                              double max_range_m) const {
+  std::optional<RayHit> best;
+  for (size_t i = 0; i < cylinders_.size(); ++i) {
+    const auto t = ray_vertical_cylinder(origin_m, dir, max_range_m, cylinders_[i]);
+    if (t && (!best || *t < best->distance_m)) best = RayHit{*t, origin_m + *t * dir, static_cast<int>(i)};
+  }
+  return best;
+}
+
+std::vector<VerticalCylinder> scene_cylinders(const std::vector<Obstacle>& obstacles, double default_height_m) {
+  std::vector<VerticalCylinder> out;
+  out.reserve(obstacles.size());
+  for (const Obstacle& o : obstacles)
+    out.push_back({o.center_m, o.radius_m, o.height_m > 0.0 ? o.height_m : default_height_m});
+  return out;
+}
+
+std::optional<RayHit> BulletRayCaster::cast(const Eigen::Vector3d& origin_m, const Eigen::Vector3d& dir,
+                                            double max_range_m) const {
+  const Eigen::Vector3d end = origin_m + max_range_m * dir;
+  const btVector3 from(origin_m.x(), origin_m.y(), origin_m.z()), to(end.x(), end.y(), end.z());
+  btCollisionWorld::ClosestRayResultCallback result(from, to);
+  result.m_collisionFilterGroup = collision_group::range_ray;
+  result.m_collisionFilterMask = collision_group::range_ray_mask;
+  world_.dynamics().rayTest(from, to, result);
+  if (!result.hasHit()) return std::nullopt;
+  const double t = result.m_closestHitFraction * max_range_m;
+  return RayHit{t, origin_m + t * dir, result.m_collisionObject->getUserIndex()};
+}
+
+RangeRing::RangeRing(std::shared_ptr<const RayCaster> caster, const RangeRingSettings& settings)
+    : caster_(std::move(caster)), settings_(settings), rng_(settings.seed) {
+  if (settings.rays < 1) throw InputError("sensor.rays: must be at least 1");
+  if (!(settings.range_m > 0.0)) throw InputError("sensor.range_m: must be positive");
+  if (!(settings.noise_std_m >= 0.0)) throw InputError("sensor.noise_std_m: must be non-negative");
+}
+
+std::vector<SensedPoint> RangeRing::sense(const PlanarState& state) {
+  const Eigen::Vector3d origin(state.position_m.x(), state.position_m.y(), settings_.sensor_height_m);
+  closest_.clear();
+  const double step_rad = 2.0 * std::numbers::pi / settings_.rays;
+  for (int k = 0; k < settings_.rays; ++k) {
+    const double angle = state.heading_rad + k * step_rad;
+    const Eigen::Vector3d dir(std::cos(angle), std::sin(angle), 0.0);
+    auto hit = caster_->cast(origin, dir, settings_.range_m);
+    if (!hit) continue;
+    if (settings_.noise_std_m > 0.0) {
+      hit->distance_m = std::clamp(hit->distance_m + settings_.noise_std_m * noise_(rng_), 0.0, settings_.range_m);
+      hit->point_m = origin + hit->distance_m * dir;
+    }
+    const size_t i = static_cast<size_t>(hit->obstacle_index);
+    if (closest_.size() <= i) closest_.resize(i + 1);
+    if (!closest_[i] || hit->distance_m < closest_[i]->distance_m) closest_[i] = hit;
+  }
+  std::vector<SensedPoint> out;
+  for (const auto& hit : closest_)
+    if (hit) out.push_back({hit->point_m.head<2>(), hit->distance_m, hit->obstacle_index});
+  return out;
+}
+
+RangeRingSettings range_ring_settings(const Scene& scene) {
+  RangeRingSettings s;
+  s.rays = scene.sensor.rays;
+  s.range_m = scene.sensor.range_m;
+  s.noise_std_m = scene.sensor.noise_std_m;
+  s.seed = scene.sensor.seed;
+  s.sensor_height_m = scene.bullet.cm_height_m;
+  return s;
+}
+
+std::unique_ptr<ObstacleSensor> make_raycast_sensor(const Scene& scene) {
+  auto caster =
+      std::make_shared<const CylinderRayCaster>(scene_cylinders(scene.obstacles, scene.bullet.obstacle_height_m));
+  return std::make_unique<RangeRing>(std::move(caster), range_ring_settings(scene));
+}
+
+nlohmann::json raycast_sensor_settings_json(const Scene& scene) {
+  const RangeRingSettings s = range_ring_settings(scene);
+  return {{"kind", "raycast"},
+          {"caster", "exact ray vs vertical cylinder (checked against Bullet rayTest)"},
+          {"rays", s.rays},
+          {"range_m", s.range_m},
+          {"noise_std_m", s.noise_std_m},
+          {"seed", s.seed},
+          {"sensor_height_m", s.sensor_height_m}};
+}
+
+}  // namespace trike
