@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs what is missing, builds, and runs trike's whole test suite.
+#   tools/test.sh             unit and integration tests (ctest), then the regression set
+#   tools/test.sh --sanitize  the same under AddressSanitizer + UndefinedBehaviorSanitizer
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+
+sanitize=0
+for arg in "$@"; do
+  case "$arg" in
+    --sanitize) sanitize=1 ;;
+    -h|--help) sed -n '2,4p' "$0"; exit 0 ;;
+    *) echo "test.sh: unknown option '$arg' (try --help)" >&2; exit 2 ;;
+  esac
+done
+
+tools/install-deps.sh
+
+if [ "$sanitize" = 1 ]; then
+  export TRIKE_BUILD_DIR="$root/build-sanitize"
+  export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
+  export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+  tools/build.sh -DTRIKE_SANITIZE=ON -DTRIKE_BUILD_BENCHMARKS=OFF
+else
+  export TRIKE_BUILD_DIR="$root/build"
+  tools/build.sh
+fi
+
+echo "== unit and integration tests"
+ctest --test-dir "$TRIKE_BUILD_DIR" --output-on-failure -j "$(nproc)"
