@@ -1,1 +1,10 @@
-# filled in by its area
+# Recording a run: trajectory.csv, summary.json and scene.toml writers, and
+# atomic file writes. Uses the runner's record types (header-only).
+add_library(trike_recording
+  text_format.cpp
+  trajectory_csv.cpp
+  summary_json.cpp
+  scene_toml.cpp
+)
+target_include_directories(trike_recording PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
+target_link_libraries(trike_recording PUBLIC trike_scene trike_controller nlohmann_json::nlohmann_json PRIVATE trike_warnings)

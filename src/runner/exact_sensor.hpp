@@ -10,10 +10,10 @@
 
 namespace trike {
 
-// Closest surface point of one circle to `position_m` (range = |M - B|; when
-// the CM is inside the circle the range is 0 and B = M; when the CM is at the
-// centre, the point straight ahead along the heading is reported).
-SensedPoint closest_point_on_circle(const Obstacle& obstacle, const Vec2& position_m, double heading_rad);
+// Closest surface point B of one circle to the CM M at `position_m`, with
+// range |M - B| (obstacle_index left at -1). When M lies on or inside the
+// circle there is no outside point to repel from: B = M and range 0.
+SensedPoint closest_point_on_circle(const Obstacle& obstacle, const Vec2& position_m);
 
 class ExactSensor : public ObstacleSensor {
  public:

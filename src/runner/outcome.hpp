@@ -15,8 +15,22 @@
 namespace trike {
 
 enum class Outcome { Reached, Collided, Trapped, Timeout, Diverged };
-std::string to_string(Outcome outcome);                 // "reached", ...
-std::optional<Outcome> outcome_from_string(const std::string& name);
+// "reached", "collided", "trapped", "timeout", "diverged".
+inline std::string to_string(Outcome outcome) {
+  switch (outcome) {
+    case Outcome::Reached: return "reached";
+    case Outcome::Collided: return "collided";
+    case Outcome::Trapped: return "trapped";
+    case Outcome::Timeout: return "timeout";
+    case Outcome::Diverged: return "diverged";
+  }
+  return "unknown";
+}
+inline std::optional<Outcome> outcome_from_string(const std::string& name) {
+  for (Outcome o : {Outcome::Reached, Outcome::Collided, Outcome::Trapped, Outcome::Timeout, Outcome::Diverged})
+    if (to_string(o) == name) return o;
+  return std::nullopt;
+}
 
 // The body footprint: a rectangle in the body frame spanning the track width
 // l (y in [-l/2, l/2]) and from the back of the rear wheels

@@ -1,0 +1,43 @@
+#include "cli/run_support.hpp"
+
+#include <filesystem>
+#include <sstream>
+
+#include "scene/input_error.hpp"
+
+namespace trike::cli {
+
+void check_output_dir(const std::string& out_dir) {
+  namespace fs = std::filesystem;
+  if (out_dir.empty()) throw InputError("--out: expected a directory path, got an empty string");
+  std::error_code ec;
+  const auto status = fs::status(out_dir, ec);
+  if (fs::exists(status) && !fs::is_directory(status))
+    throw InputError("--out: " + out_dir + " exists and is not a directory");
+}
+
+std::string one_line_summary(const Scene& scene, const RunSummary& s, const std::string& out_dir) {
+  std::ostringstream o;
+  o.precision(4);
+  o << scene.name << " on " << s.plant << ": " << to_string(s.outcome);
+  if (s.reach_time_s) o << " at t = " << std::fixed << *s.reach_time_s << std::defaultfloat << " s";
+  else o << " at t = " << s.simulated_time_s << " s";
+  o << "; path " << s.path_length_m << " m";
+  o << "; final error " << s.final_position_error_m << " m";
+  if (s.min_clearance_m) o << "; min clearance " << *s.min_clearance_m << " m";
+  o << "; max |tau_1| " << s.max_abs_drive_torque_Nm << " N m";
+  o << "; " << s.steps << " steps";
+  if (s.reason) o << " (" << *s.reason << ")";
+  o << " -> " << out_dir;
+  return o.str();
+}
+
+CLI::Option* add_plant_option(CLI::App& command, std::string& plant) {
+  std::string names;
+  for (const auto& n : plant_names()) names += (names.empty() ? "" : "|") + n;
+  return command.add_option("--plant", plant, "plant to run: " + names)
+      ->check(CLI::IsMember(plant_names()))
+      ->capture_default_str();
+}
+
+}  // namespace trike::cli

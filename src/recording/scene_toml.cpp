@@ -1,0 +1,97 @@
+#include "recording/scene_toml.hpp"
+
+#include <sstream>
+
+#include "recording/text_format.hpp"
+
+namespace trike {
+
+namespace {
+std::string f(double v) { return format_toml_float(v); }
+std::string point(const Vec2& p) { return "[" + f(p.x()) + ", " + f(p.y()) + "]"; }
+std::string range(const Range& r) { return "[" + f(r.lo) + ", " + f(r.hi) + "]"; }
+}  // namespace
+
+std::string scene_to_toml(const Scene& s) {
+  std::ostringstream o;
+  o << "# Resolved scene: every key, defaults included.\n";
+  if (!s.source_path.empty()) o << "# Loaded from " << s.source_path << "\n";
+  o << "name = " << toml_quoted(s.name) << "\n";
+  o << "description = " << toml_quoted(s.description) << "\n";
+
+  o << "\n[simulation]\n";
+  o << "duration_s = " << f(s.duration_s) << "\n";
+  o << "control_period_s = " << f(s.control_period_s) << "\n";
+
+  o << "\n[start]\n";
+  o << "position_m = " << point(s.start_position_m) << "\n";
+  o << "heading_deg = " << f(s.start_heading_deg) << "\n";
+
+  o << "\n[goal]\n";
+  o << "position_m = " << point(s.goal_position_m) << "\n";
+  o << "tolerance_m = " << f(s.goal_tolerance_m) << "\n";
+
+  o << "\n[controller]\n";
+  o << "stiffness_N_per_m = " << f(s.attraction.stiffness_N_per_m) << "\n";
+  o << "damping_Ns_per_m = " << f(s.attraction.damping_Ns_per_m) << "\n";
+  o << "steering = " << (s.steering.mode == SteeringMode::Ideal ? "\"ideal\"" : "\"realistic\"") << "\n";
+  o << "steering_stiffness_Nm_per_rad = " << f(s.steering.stiffness_Nm_per_rad) << "\n";
+  o << "steering_damping_factor = " << f(s.steering.damping_factor) << "\n";
+
+  o << "\n[repulsion]\n";
+  o << "stiffness = " << f(s.repulsion.stiffness_N_per_m2) << "\n";
+  o << "damping = " << f(s.repulsion.damping_Ns_per_m) << "\n";
+  o << "influence_radius_m = " << f(s.repulsion.influence_radius_m) << "\n";
+  o << "mode = " << (s.repulsion.mode == RepulsionMode::Nearest ? "\"nearest\"" : "\"sum\"") << "\n";
+
+  for (const Obstacle& ob : s.obstacles) {
+    o << "\n[[obstacles]]\n";
+    o << "center_m = " << point(ob.center_m) << "\n";
+    o << "radius_m = " << f(ob.radius_m) << "\n";
+    o << "height_m = " << f(ob.height_m) << "\n";
+  }
+
+  o << "\n[robot]\n";
+  TricycleParams robot = s.robot;
+  for (const auto& name : tricycle_param_names()) {
+    const double v = *tricycle_param_field(robot, name);
+    // A negative inertia means "derived from the masses and lengths as in
+    // Appendix D": leave it derived, so that editing a mass here still works.
+    if (v < 0.0)
+      o << "# " << name << " derived from the masses and lengths\n";
+    else
+      o << name << " = " << f(v) << "\n";
+  }
+
+  if (s.expect.outcome || s.expect.reach_time_s || s.expect.min_clearance_m) {
+    o << "\n[expect]\n";
+    if (s.expect.outcome) o << "outcome = " << toml_quoted(*s.expect.outcome) << "\n";
+    if (s.expect.reach_time_s) o << "reach_time_s = " << range(*s.expect.reach_time_s) << "\n";
+    if (s.expect.min_clearance_m) o << "min_clearance_m = " << range(*s.expect.min_clearance_m) << "\n";
+  }
+
+  o << "\n[thesis]\n";
+  o << "position_integration = "
+    << (s.thesis.position == ThesisPositionIntegration::World ? "\"world\"" : "\"literal_body\"") << "\n";
+
+  o << "\n[exact]\n";
+  o << "substep_s = " << f(s.exact.substep_s) << "\n";
+
+  o << "\n[bullet]\n";
+  o << "physics_step_s = " << f(s.bullet.physics_step_s) << "\n";
+  o << "solver_iterations = " << s.bullet.solver_iterations << "\n";
+  o << "friction = " << f(s.bullet.friction) << "\n";
+  o << "wheel_shape = " << (s.bullet.wheel_shape == WheelShape::Sphere ? "\"sphere\"" : "\"cylinder\"") << "\n";
+  o << "cm_height_m = " << f(s.bullet.cm_height_m) << "\n";
+  o << "obstacle_height_m = " << f(s.bullet.obstacle_height_m) << "\n";
+
+  o << "\n[sensor]\n";
+  o << "kind = " << (s.sensor.kind == SensorKind::Exact ? "\"exact\"" : "\"raycast\"") << "\n";
+  o << "rays = " << s.sensor.rays << "\n";
+  o << "range_m = " << f(s.sensor.range_m) << "\n";
+  o << "noise_std_m = " << f(s.sensor.noise_std_m) << "\n";
+  o << "seed = " << s.sensor.seed << "\n";
+  return o.str();
+}
+
+}  // namespace trike

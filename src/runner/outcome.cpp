@@ -1,0 +1,86 @@
+#include "runner/outcome.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "runner/runner.hpp"
+
+namespace trike {
+
+BodyFootprint body_footprint(const TricycleParams& robot) {
+  BodyFootprint f;
+  // Body frame: rear axle at x = -c, front wheel axle at x = b - c; the
+  // wheels reach one radius beyond their axles.
+  f.rear_x_m = -robot.rear_axle_to_cm_m - robot.rear_wheel_radius_m;
+  f.front_x_m = robot.cm_to_front_m() + robot.front_wheel_radius_m;
+  f.half_width_m = robot.half_track_m();
+  return f;
+}
+
+double footprint_clearance_m(const BodyFootprint& f, const Vec2& position_m, double heading_rad,
+                             const Obstacle& obstacle) {
+  // Obstacle centre in the body frame, then the Euclidean distance from that
+  // point to the axis-aligned rectangle (zero inside it).
+  const Vec2 c = body_to_world(heading_rad).transpose() * (obstacle.center_m - position_m);
+  const double dx = std::max({f.rear_x_m - c.x(), 0.0, c.x() - f.front_x_m});
+  const double dy = std::max(std::abs(c.y()) - f.half_width_m, 0.0);
+  return std::hypot(dx, dy) - obstacle.radius_m;
+}
+
+std::optional<double> footprint_clearance_m(const BodyFootprint& f, const Vec2& position_m, double heading_rad,
+                                            const std::vector<Obstacle>& obstacles) {
+  std::optional<double> nearest;
+  for (const Obstacle& o : obstacles) {
+    const double d = footprint_clearance_m(f, position_m, heading_rad, o);
+    if (!nearest || d < *nearest) nearest = d;
+  }
+  return nearest;
+}
+
+TrappedDetector::TrappedDetector(const TrappedCriterion& criterion, double control_period_s)
+    : criterion_(criterion),
+      window_samples_(static_cast<std::size_t>(std::llround(criterion.window_s / control_period_s))) {}
+
+bool TrappedDetector::push(double distance_to_goal_m) {
+  history_m_.push_back(distance_to_goal_m);
+  // Keep d(t - window) .. d(t): window_samples + 1 samples.
+  if (history_m_.size() > window_samples_ + 1) history_m_.pop_front();
+  if (history_m_.size() < window_samples_ + 1) return false;
+  return history_m_.front() - distance_to_goal_m <= criterion_.progress_m;
+}
+
+std::optional<ExpectationCheck> check_expectations(const Expectations& expect, const RunSummary& summary) {
+  if (!expect.outcome && !expect.reach_time_s && !expect.min_clearance_m) return std::nullopt;
+  ExpectationCheck check;
+  auto fail = [&](const std::string& what) {
+    check.held = false;
+    check.failures.push_back(what);
+  };
+  auto num = [](double v) {
+    std::ostringstream s;
+    s.precision(10);
+    s << v;
+    return s.str();
+  };
+  if (expect.outcome && *expect.outcome != to_string(summary.outcome))
+    fail("outcome: expected " + *expect.outcome + ", got " + to_string(summary.outcome));
+  if (expect.reach_time_s) {
+    const Range& r = *expect.reach_time_s;
+    if (!summary.reach_time_s)
+      fail("reach_time_s: expected in [" + num(r.lo) + ", " + num(r.hi) + "], but the goal was not reached");
+    else if (!r.contains(*summary.reach_time_s))
+      fail("reach_time_s: expected in [" + num(r.lo) + ", " + num(r.hi) + "], got " + num(*summary.reach_time_s));
+  }
+  if (expect.min_clearance_m) {
+    const Range& r = *expect.min_clearance_m;
+    if (!summary.min_clearance_m)
+      fail("min_clearance_m: expected in [" + num(r.lo) + ", " + num(r.hi) + "], but the scene has no obstacles");
+    else if (!r.contains(*summary.min_clearance_m))
+      fail("min_clearance_m: expected in [" + num(r.lo) + ", " + num(r.hi) + "], got " +
+           num(*summary.min_clearance_m));
+  }
+  return check;
+}
+
+}  // namespace trike

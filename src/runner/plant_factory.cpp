@@ -1,0 +1,101 @@
+#include "runner/plant_factory.hpp"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <numbers>
+
+#include "model/thesis_plant.hpp"
+#include "runner/exact_sensor.hpp"
+#include "scene/input_error.hpp"
+// PLANT HEADERS: each plant area adds its include here.
+#include "bullet_world/bullet_plant.hpp"
+#include "bullet_world/range_ring.hpp"
+
+namespace trike {
+
+namespace {
+double heading_rad(const Scene& scene) { return scene.start_heading_deg * std::numbers::pi / 180.0; }
+
+std::string joined_plant_names() {
+  std::string s;
+  for (const auto& n : plant_names()) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+}  // namespace
+
+const std::vector<std::string>& plant_names() {
+  // PLANT NAMES: each plant area adds its name here ("exact", "bullet").
+  static const std::vector<std::string> names = {"thesis", "bullet"};
+  return names;
+}
+
+std::unique_ptr<Plant> make_plant(const std::string& name, const Scene& scene) {
+  if (name == "thesis")
+    return std::make_unique<ThesisPlant>(scene.robot, scene.steering, scene.thesis, scene.start_position_m,
+                                         heading_rad(scene));
+  // PLANT "exact": the exact analytic plant's area adds its branch here.
+  // PLANT "bullet": the Bullet area adds its branch here.
+  if (name == "bullet") return std::make_unique<BulletPlant>(scene);
+  throw InputError("--plant: unknown plant '" + name + "' (valid: " + joined_plant_names() + ")");
+}
+
+std::unique_ptr<ObstacleSensor> make_sensor(const Scene& scene) {
+  switch (scene.sensor.kind) {
+    case SensorKind::Exact:
+      return std::make_unique<ExactSensor>(scene.obstacles, scene.sensor.range_m);
+    case SensorKind::Raycast:
+      // SENSOR "raycast": the Bullet area adds its branch here.
+      return make_raycast_sensor(scene);
+  }
+  throw InputError((scene.source_path.empty() ? std::string("scene") : scene.source_path) +
+                   ": sensor.kind: the raycast sensor is not available in this build (valid: exact)");
+}
+
+ThesisController make_controller(const Scene& scene) {
+  ControllerParams params;
+  params.attraction = scene.attraction;
+  params.repulsion = scene.repulsion;
+  params.goal_m = scene.goal_position_m;
+  params.control_period_s = scene.control_period_s;
+  return ThesisController(scene.robot, params);
+}
+
+nlohmann::json plant_settings_json(const std::string& name, const Scene& scene) {
+  nlohmann::json j;
+  j["plant"] = name;
+  j["controller"] = {{"stiffness_N_per_m", scene.attraction.stiffness_N_per_m},
+                     {"damping_Ns_per_m", scene.attraction.damping_Ns_per_m},
+                     {"steering", scene.steering.mode == SteeringMode::Ideal ? "ideal" : "realistic"},
+                     {"steering_stiffness_Nm_per_rad", scene.steering.stiffness_Nm_per_rad},
+                     {"steering_damping_factor", scene.steering.damping_factor}};
+  j["repulsion"] = {{"stiffness", scene.repulsion.stiffness_N_per_m2},
+                    {"damping", scene.repulsion.damping_Ns_per_m},
+                    {"influence_radius_m", scene.repulsion.influence_radius_m},
+                    {"mode", scene.repulsion.mode == RepulsionMode::Nearest ? "nearest" : "sum"}};
+  j["sensor"] = {{"kind", scene.sensor.kind == SensorKind::Exact ? "exact" : "raycast"},
+                 {"range_m", scene.sensor.range_m}};
+  if (scene.sensor.kind == SensorKind::Raycast) {
+    j["sensor"]["rays"] = scene.sensor.rays;
+    j["sensor"]["noise_std_m"] = scene.sensor.noise_std_m;
+    j["sensor"]["seed"] = scene.sensor.seed;
+  }
+  if (name == "thesis") {
+    j["thesis"] = {{"position_integration",
+                    scene.thesis.position == ThesisPositionIntegration::World ? "world" : "literal_body"}};
+  }
+  if (name == "exact") j["exact"] = {{"substep_s", scene.exact.substep_s}};
+  if (name == "bullet") {
+    j["bullet"] = {{"physics_step_s", scene.bullet.physics_step_s},
+                   {"solver_iterations", scene.bullet.solver_iterations},
+                   {"friction", scene.bullet.friction},
+                   {"wheel_shape", scene.bullet.wheel_shape == WheelShape::Sphere ? "sphere" : "cylinder"},
+                   {"cm_height_m", scene.bullet.cm_height_m},
+                   {"obstacle_height_m", scene.bullet.obstacle_height_m}};
+  }
+  // PLANT SETTINGS: a plant area adds further settings of its plant here.
+  if (name == "bullet") j["bullet"].update(bullet_settings_json(scene));
+  if (scene.sensor.kind == SensorKind::Raycast) j["sensor"].update(raycast_sensor_settings_json(scene));
+  return j;
+}
+
+}  // namespace trike

@@ -1,0 +1,218 @@
+#include "runner/runner.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "model/numerical_fault.hpp"
+#include "recording/scene_toml.hpp"
+#include "recording/summary_json.hpp"
+#include "recording/text_format.hpp"
+#include "recording/trajectory_csv.hpp"
+
+namespace trike {
+
+namespace {
+
+std::string num(double v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << v;
+  return s.str();
+}
+
+// Why a state cannot be recorded, or nullopt when it is finite and sane.
+std::optional<std::string> bad_state(const PlanarState& s, const RunOptions& options) {
+  bool finite = s.position_m.allFinite() && std::isfinite(s.heading_rad) && s.velocity_mps.allFinite() &&
+                std::isfinite(s.yaw_rate_radps) && std::isfinite(s.steer_rad) && std::isfinite(s.steer_rate_radps);
+  for (double w : s.wheel_rate_radps) finite = finite && std::isfinite(w);
+  if (!finite) return std::string("non-finite plant state");
+  if (s.velocity_mps.norm() > options.max_speed_mps)
+    return "exploding state: speed " + num(s.velocity_mps.norm()) + " m/s exceeds " + num(options.max_speed_mps) + " m/s";
+  if (s.position_m.norm() > options.max_distance_m)
+    return "exploding state: position " + num(s.position_m.norm()) + " m from the origin exceeds " +
+           num(options.max_distance_m) + " m";
+  return std::nullopt;
+}
+
+bool forces_finite(const WheelForces& f) {
+  for (int i = 0; i < 3; ++i)
+    if (!f.reaction_N[i].allFinite() || !f.friction_N[i].allFinite()) return false;
+  return true;
+}
+
+std::optional<SensedPoint> nearest(const std::vector<SensedPoint>& points) {
+  std::optional<SensedPoint> best;
+  for (const SensedPoint& p : points)
+    if (!best || p.range_m < best->range_m) best = p;
+  return best;
+}
+
+// What drives the plant in one period: the controller or a schedule.
+struct PeriodCommand {
+  ControlOutput output;
+  bool closed_loop = false;  // output carries the controller's Block B forces and acceleration
+};
+
+template <class CommandSource>
+RunResult run_loop(const Scene& scene, Plant& plant, ObstacleSensor& sensor, CommandSource&& command,
+                   double end_time_s, const RunOptions& options) {
+  RunResult result;
+  RunSummary& summary = result.summary;
+  summary.plant = plant.name();
+
+  const double dt = scene.control_period_s;
+  // Last period index; the tiny slack keeps 200 / 0.01 at 20000 periods
+  // despite round-off in the division.
+  const long long last_period = static_cast<long long>(std::floor(end_time_s / dt + 1e-9));
+  const BodyFootprint footprint = body_footprint(scene.robot);
+  TrappedDetector trapped(options.trapped, dt);
+  bool ended = false;
+  auto end = [&](Outcome o, std::optional<std::string> reason) {
+    summary.outcome = o;
+    summary.reason = std::move(reason);
+    ended = true;
+  };
+
+  for (long long k = 0; !ended; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    PlanarState state;
+    try {
+      state = plant.state();
+    } catch (const NumericalFault& e) {
+      end(Outcome::Diverged, "at t = " + num(t) + " s: " + e.what());
+      break;
+    }
+    if (auto why = bad_state(state, options)) {
+      end(Outcome::Diverged, "at t = " + num(t) + " s: " + *why);
+      break;
+    }
+
+    const std::vector<SensedPoint> points = sensor.sense(state);
+    PeriodCommand cmd;
+    try {
+      cmd = command(t, state, points);
+    } catch (const NumericalFault& e) {
+      end(Outcome::Diverged, "at t = " + num(t) + " s: controller: " + e.what());
+      break;
+    }
+    const Actuation& act = cmd.output.actuation;
+    if (!std::isfinite(act.drive_torque_Nm) || !std::isfinite(act.steer_cmd_rad)) {
+      end(Outcome::Diverged, "at t = " + num(t) + " s: non-finite actuation (drive torque " +
+                                 num(act.drive_torque_Nm) + " N m, steering command " + num(act.steer_cmd_rad) +
+                                 " rad)");
+      break;
+    }
+
+    RunRecord row;
+    row.t_s = t;
+    row.state = state;
+    row.command = act;
+    row.drive_torque_Nm = act.drive_torque_Nm;
+    if (cmd.closed_loop) {
+      if (forces_finite(cmd.output.block_b.forces)) row.forces = cmd.output.block_b.forces;
+      if (cmd.output.accel_cmd_world_mps2.allFinite()) row.accel_cmd_world_mps2 = cmd.output.accel_cmd_world_mps2;
+    }
+    row.clearance_m = footprint_clearance_m(footprint, state.position_m, state.heading_rad, scene.obstacles);
+    row.sensed = nearest(points);
+
+    // Outcome checks on the state at t, in order of precedence.
+    const double distance_to_goal_m = (state.position_m - scene.goal_position_m).norm();
+    if (row.clearance_m && *row.clearance_m <= 0.0) {
+      std::size_t which = 0;
+      for (std::size_t i = 0; i < scene.obstacles.size(); ++i)
+        if (footprint_clearance_m(footprint, state.position_m, state.heading_rad, scene.obstacles[i]) <= 0.0) which = i;
+      end(Outcome::Collided, "the body footprint touched obstacles[" + std::to_string(which) + "] at t = " + num(t) +
+                                 " s");
+    } else if (distance_to_goal_m <= scene.goal_tolerance_m) {
+      summary.reach_time_s = t;
+      end(Outcome::Reached, std::nullopt);
+    } else if (trapped.push(distance_to_goal_m)) {
+      end(Outcome::Trapped, "at t = " + num(t) + " s the distance to the goal (" + num(distance_to_goal_m) +
+                                " m) has decreased by no more than " + num(options.trapped.progress_m) +
+                                " m over the last " + num(options.trapped.window_s) + " s");
+    } else if (k >= last_period) {
+      end(Outcome::Timeout, "not at the goal at t = " + num(t) + " s (distance " + num(distance_to_goal_m) + " m)");
+    }
+    if (ended) {
+      result.rows.push_back(std::move(row));
+      break;
+    }
+
+    StepReport report;
+    try {
+      report = plant.advance(cmd.output, dt);
+    } catch (const NumericalFault& e) {
+      result.rows.push_back(std::move(row));
+      end(Outcome::Diverged, "in the period from t = " + num(t) + " s: " + e.what());
+      break;
+    }
+    ++summary.steps;
+    if (!std::isfinite(report.applied_drive_torque_Nm) || (report.forces && !forces_finite(*report.forces))) {
+      result.rows.push_back(std::move(row));
+      end(Outcome::Diverged, "in the period from t = " + num(t) + " s: the plant reported non-finite torque or forces");
+      break;
+    }
+    row.drive_torque_Nm = report.applied_drive_torque_Nm;
+    if (report.forces) row.forces = *report.forces;
+    for (const auto& [name, value] : report.extras)
+      if (std::isfinite(value)) row.extras[name] = value;  // a missing cell rather than NaN
+    summary.max_abs_drive_torque_Nm = std::max(summary.max_abs_drive_torque_Nm, std::abs(row.drive_torque_Nm));
+    result.rows.push_back(std::move(row));
+  }
+
+  // Metrics over the recorded rows.
+  for (std::size_t i = 0; i < result.rows.size(); ++i) {
+    const RunRecord& r = result.rows[i];
+    if (i > 0) summary.path_length_m += (r.state.position_m - result.rows[i - 1].state.position_m).norm();
+    if (r.clearance_m && (!summary.min_clearance_m || *r.clearance_m < *summary.min_clearance_m))
+      summary.min_clearance_m = r.clearance_m;
+  }
+  if (!result.rows.empty()) {
+    summary.final_position_error_m = (result.rows.back().state.position_m - scene.goal_position_m).norm();
+    summary.simulated_time_s = result.rows.back().t_s;
+  }
+  return result;
+}
+
+}  // namespace
+
+RunResult run_closed_loop(const Scene& scene, Plant& plant, ObstacleSensor& sensor, ThesisController& controller,
+                          const RunOptions& options) {
+  controller.reset();
+  auto command = [&](double, const PlanarState& state, const std::vector<SensedPoint>& points) {
+    PeriodCommand c;
+    c.output = controller.update(state, points);
+    c.closed_loop = true;
+    return c;
+  };
+  return run_loop(scene, plant, sensor, command, scene.duration_s, options);
+}
+
+RunResult run_open_loop(const Scene& scene, Plant& plant, ObstacleSensor& sensor, const CommandSchedule& schedule,
+                        const RunOptions& options) {
+  auto command = [&](double t, const PlanarState&, const std::vector<SensedPoint>&) {
+    PeriodCommand c;
+    c.output.actuation = schedule.at(t);
+    return c;
+  };
+  return run_loop(scene, plant, sensor, command, std::min(scene.duration_s, schedule.end_time_s()), options);
+}
+
+void write_run_dir(const std::string& dir, const Scene& scene, const RunResult& result,
+                   const nlohmann::json& settings) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw std::runtime_error("cannot create the output directory " + dir + ": " + ec.message());
+  const fs::path d(dir);
+  write_file_atomically((d / "trajectory.csv").string(), trajectory_csv(result.rows));
+  write_file_atomically((d / "scene.toml").string(), scene_to_toml(scene));
+  // summary.json last: its presence says the run directory is complete.
+  const nlohmann::json summary =
+      summary_json(scene, result.summary, settings, check_expectations(scene.expect, result.summary));
+  write_file_atomically((d / "summary.json").string(), summary.dump(2) + "\n");
+}
+
+}  // namespace trike
