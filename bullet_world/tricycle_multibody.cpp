@@ -94,6 +94,9 @@ TricycleMultiBody::TricycleMultiBody(BulletWorld& world, const TricycleParams& p
   btAlignedObjectArray<btVector3> scratch_m;
   body_->forwardKinematics(scratch_q, scratch_m);
   body_->updateCollisionObjectWorldTransforms(scratch_q, scratch_m);
+  // The colliders entered the broadphase before their poses were set: refresh
+  // their bounding boxes so that rays cast before the first step see them.
+  world.dynamics().updateAabbs();
 }
 
 TricycleMultiBody::~TricycleMultiBody() {

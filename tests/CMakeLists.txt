@@ -21,3 +21,5 @@ trike_add_test(thesis_loop_test SOURCES thesis_loop_test.cpp LIBS trike_controll
 if(TRIKE_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+trike_add_test(bullet_test SOURCES bullet_test.cpp LIBS trike_bullet)
+trike_add_test(bullet_ray_test SOURCES bullet_ray_test.cpp LIBS trike_bullet)

@@ -1,0 +1,226 @@
+// The range ring and its two ray casters: the exact ray-cylinder cast against
+// hand-worked distances, the conventions (inside, beyond range, over the
+// top), Bullet's filtered rayTest (the robot and the ground are invisible to
+// it), and the fast path against Bullet's rayTest over random rays.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "bullet_world/bullet_plant.hpp"
+#include "bullet_world/range_ring.hpp"
+#include "scene/input_error.hpp"
+
+namespace trike {
+namespace {
+
+const Eigen::Vector3d kAlongX(1.0, 0.0, 0.0);
+
+TEST(RayCylinder, HeadOnDistanceIsExact) {
+  const VerticalCylinder cyl{Vec2(5.0, 0.0), 1.0, 0.5};
+  const auto t = ray_vertical_cylinder(Eigen::Vector3d(0.0, 0.0, 0.15), kAlongX, 6.0, cyl);
+  ASSERT_TRUE(t.has_value());
+  EXPECT_NEAR(*t, 4.0, 1e-9);  // 5 - 1
+}
+
+TEST(RayCylinder, OffAxisDistanceIsExact) {
+  // Ray y = 0.6 along +x meets the circle (x-5)^2 + y^2 = 1 at x = 5 - 0.8.
+  const VerticalCylinder cyl{Vec2(5.0, 0.0), 1.0, 0.5};
+  const auto t = ray_vertical_cylinder(Eigen::Vector3d(0.0, 0.6, 0.15), kAlongX, 6.0, cyl);
+  ASSERT_TRUE(t.has_value());
+  EXPECT_NEAR(*t, 4.2, 1e-9);
+  // Oblique: from the origin toward (3, 4) a unit circle at (3, 4) is 5 - 1 away.
+  const VerticalCylinder cyl2{Vec2(3.0, 4.0), 1.0, 0.5};
+  const auto t2 = ray_vertical_cylinder(Eigen::Vector3d(0.0, 0.0, 0.2), Eigen::Vector3d(0.6, 0.8, 0.0), 6.0, cyl2);
+  ASSERT_TRUE(t2.has_value());
+  EXPECT_NEAR(*t2, 4.0, 1e-9);
+}
+
+TEST(RayCylinder, InsideBeyondRangeOverTheTopAndMissing) {
+  const VerticalCylinder cyl{Vec2(5.0, 0.0), 1.0, 0.5};
+  // Origin inside: distance 0 (convention of range_ring.hpp).
+  const auto inside = ray_vertical_cylinder(Eigen::Vector3d(5.5, 0.0, 0.15), kAlongX, 6.0, cyl);
+  ASSERT_TRUE(inside.has_value());
+  EXPECT_EQ(*inside, 0.0);
+  // Surface 4 m away, range 3.999: nothing; range 4.001: the hit.
+  EXPECT_FALSE(ray_vertical_cylinder(Eigen::Vector3d(0.0, 0.0, 0.15), kAlongX, 3.999, cyl).has_value());
+  EXPECT_TRUE(ray_vertical_cylinder(Eigen::Vector3d(0.0, 0.0, 0.15), kAlongX, 4.001, cyl).has_value());
+  // A ring above the obstacle's top sees over it.
+  EXPECT_FALSE(ray_vertical_cylinder(Eigen::Vector3d(0.0, 0.0, 0.6), kAlongX, 6.0, cyl).has_value());
+  // Pointing away, or passing beside.
+  EXPECT_FALSE(ray_vertical_cylinder(Eigen::Vector3d(0.0, 0.0, 0.15), -kAlongX, 6.0, cyl).has_value());
+  EXPECT_FALSE(ray_vertical_cylinder(Eigen::Vector3d(0.0, 1.01, 0.15), kAlongX, 6.0, cyl).has_value());
+  // From above, tilted down onto the top cap: from (5, 0, 1.5) straight down, 1 m.
+  const auto cap = ray_vertical_cylinder(Eigen::Vector3d(5.0, 0.0, 1.5), Eigen::Vector3d(0, 0, -1), 6.0, cyl);
+  ASSERT_TRUE(cap.has_value());
+  EXPECT_NEAR(*cap, 1.0, 1e-12);
+}
+
+Scene two_obstacle_scene() {
+  Scene s;
+  s.start_position_m = Vec2(0.0, 0.0);
+  s.start_heading_deg = 0.0;
+  s.obstacles = {Obstacle{Vec2(5.0, 0.0), 1.0, 0.5}, Obstacle{Vec2(0.0, -3.0), 0.5, 0.5}};
+  s.sensor.kind = SensorKind::Raycast;
+  s.sensor.rays = 4;  // along +x, +y, -x, -y of the heading
+  s.sensor.range_m = 6.0;
+  return s;
+}
+
+TEST(RangeRing, ClosestHitPerObstacleInIndexOrder) {
+  const Scene scene = two_obstacle_scene();
+  auto ring = make_raycast_sensor(scene);
+  PlanarState at_origin;
+  const auto points = ring->sense(at_origin);
+  ASSERT_EQ(points.size(), 2u);
+  EXPECT_EQ(points[0].obstacle_index, 0);
+  EXPECT_NEAR(points[0].range_m, 4.0, 1e-9);
+  EXPECT_NEAR(points[0].point_m.x(), 4.0, 1e-9);
+  EXPECT_NEAR(points[0].point_m.y(), 0.0, 1e-12);
+  EXPECT_EQ(points[1].obstacle_index, 1);
+  EXPECT_NEAR(points[1].range_m, 2.5, 1e-9);  // the -y ray, 3 - 0.5
+  EXPECT_NEAR(points[1].point_m.y(), -2.5, 1e-9);
+  // Turned by 90 degrees the ring's rays still cover the four directions.
+  PlanarState turned = at_origin;
+  turned.heading_rad = std::numbers::pi / 2;
+  EXPECT_EQ(ring->sense(turned).size(), 2u);
+  // Moved 1.5 m toward +x: the -y ray passes 1.5 m beside obstacle 1
+  // (radius 0.5), which drops out; obstacle 0 is 2.5 m ahead.
+  PlanarState moved = at_origin;
+  moved.position_m = Vec2(1.5, 0.0);
+  const auto moved_points = ring->sense(moved);
+  ASSERT_EQ(moved_points.size(), 1u);
+  EXPECT_NEAR(moved_points[0].range_m, 2.5, 1e-9);
+}
+
+TEST(RangeRing, InsideAnObstacleEveryRaySeesItAtZero) {
+  const Scene scene = two_obstacle_scene();
+  auto ring = make_raycast_sensor(scene);
+  PlanarState inside;
+  inside.position_m = Vec2(5.2, 0.1);
+  const auto points = ring->sense(inside);
+  ASSERT_FALSE(points.empty());
+  EXPECT_EQ(points[0].obstacle_index, 0);
+  EXPECT_EQ(points[0].range_m, 0.0);
+  EXPECT_NEAR((points[0].point_m - inside.position_m).norm(), 0.0, 1e-12);
+}
+
+TEST(RangeRing, NoiseIsSeededAndHasTheStatedSpread) {
+  Scene scene = two_obstacle_scene();
+  scene.sensor.noise_std_m = 0.05;
+  scene.sensor.rays = 1;  // the +x ray only: obstacle 0 at 4 m
+  auto ring_a = make_raycast_sensor(scene);
+  auto ring_b = make_raycast_sensor(scene);
+  PlanarState at_origin;
+  const int n = 4000;
+  double sum = 0.0, sum_sq = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const auto a = ring_a->sense(at_origin), b = ring_b->sense(at_origin);
+    ASSERT_EQ(a.size(), 1u);
+    ASSERT_EQ(b.size(), 1u);
+    EXPECT_EQ(a[0].range_m, b[0].range_m);  // same seed, same sequence
+    const double e = a[0].range_m - 4.0;
+    sum += e;
+    sum_sq += e * e;
+  }
+  const double mean = sum / n, std_dev = std::sqrt(sum_sq / n - mean * mean);
+  // Standard errors over n = 4000: mean 0.05/sqrt(n) = 8e-4, std about
+  // 0.05/sqrt(2n) = 5.6e-4; the bounds are five of them.
+  EXPECT_NEAR(mean, 0.0, 4e-3);
+  EXPECT_NEAR(std_dev, 0.05, 2.8e-3);
+}
+
+TEST(RangeRing, RejectsBadSettings) {
+  Scene scene = two_obstacle_scene();
+  scene.sensor.rays = 0;
+  EXPECT_THROW(make_raycast_sensor(scene), InputError);
+  scene.sensor.rays = 4;
+  scene.sensor.range_m = 0.0;
+  EXPECT_THROW(make_raycast_sensor(scene), InputError);
+}
+
+// Bullet's own rayTest in the plant's world, filtered to obstacles only.
+TEST(BulletRayCaster, SeesThroughTheRobotAndIgnoresTheGround) {
+  Scene scene = two_obstacle_scene();
+  scene.steering.mode = SteeringMode::Ideal;
+  BulletPlant plant(scene);
+  BulletRayCaster caster(plant.world());
+  // From the CM forward along +x: the ray runs through the frame's box
+  // collider and past the front wheel before it reaches obstacle 0.
+  const Eigen::Vector3d cm = plant.tricycle().cm_position_m();
+  const Eigen::Vector3d front_wheel = plant.tricycle().wheel_centre_m(0);
+  const auto hit = caster.cast(cm, kAlongX, 6.0);
+  ASSERT_TRUE(hit.has_value());
+  EXPECT_EQ(hit->obstacle_index, 0);
+  // Bullet casts rays at convex shapes by GJK, which stops within its
+  // tolerance of the surface; 1e-3 m is far below anything the repulsive
+  // field resolves (its influence radius is metres).
+  EXPECT_NEAR(hit->distance_m, 4.0, 1e-3);
+  // A ray aimed at the front wheel's centre from behind the robot, with no
+  // obstacle beyond: the wheel (and the frame) are not seen.
+  const Eigen::Vector3d behind = cm - Eigen::Vector3d(1.0, 0.0, 0.0) + Eigen::Vector3d(0, 0, front_wheel.z() - cm.z());
+  const Eigen::Vector3d to_wheel = (front_wheel - behind).normalized();
+  const auto through_robot = caster.cast(behind, to_wheel, 2.0);  // ends 0.3 m past the wheel
+  EXPECT_FALSE(through_robot.has_value());
+  // Straight down into the ground: not an obstacle.
+  EXPECT_FALSE(caster.cast(cm, Eigen::Vector3d(0, 0, -1), 1.0).has_value());
+  // The same segment cast as if it were the ground (the one group wheels
+  // collide with) does hit the front wheel: the test above is not vacuous.
+  const btVector3 from(behind.x(), behind.y(), behind.z());
+  const Eigen::Vector3d end = behind + 2.0 * to_wheel;
+  const btVector3 to(end.x(), end.y(), end.z());
+  btCollisionWorld::ClosestRayResultCallback unfiltered(from, to);
+  unfiltered.m_collisionFilterGroup = collision_group::ground;
+  unfiltered.m_collisionFilterMask = -1;
+  plant.world().dynamics().rayTest(from, to, unfiltered);
+  ASSERT_TRUE(unfiltered.hasHit());
+  EXPECT_EQ(unfiltered.m_collisionObject, plant.tricycle().collider(tricycle_link::front_wheel));
+}
+
+TEST(BulletRayCaster, ExactCasterAgreesWithBulletOverRandomRays) {
+  Scene scene;
+  scene.start_position_m = Vec2(-20.0, -20.0);  // robot out of the way
+  scene.steering.mode = SteeringMode::Ideal;
+  scene.obstacles = {Obstacle{Vec2(2.0, 1.0), 0.8, 0.5}, Obstacle{Vec2(-1.5, 2.5), 0.5, 0.7},
+                     Obstacle{Vec2(0.5, -2.0), 1.2, 0.4}, Obstacle{Vec2(-2.5, -1.0), 0.3, 0.5}};
+  BulletPlant plant(scene);
+  BulletRayCaster bullet(plant.world());
+  CylinderRayCaster exact(scene_cylinders(scene.obstacles, scene.bullet.obstacle_height_m));
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> pos(-4.0, 4.0), ang(0.0, 2.0 * std::numbers::pi), z(0.05, 0.35);
+  int hits = 0, compared = 0;
+  double max_error_m = 0.0;
+  for (int k = 0; k < 2000; ++k) {
+    const Eigen::Vector3d o(pos(rng), pos(rng), z(rng));
+    bool inside = false;
+    for (const auto& c : exact.cylinders()) inside |= (o.head<2>() - c.center_m).norm() <= c.radius_m;
+    if (inside) continue;  // Bullet reports no hit from inside a convex shape; the ring's convention is 0
+    const double a = ang(rng);
+    const Eigen::Vector3d d(std::cos(a), std::sin(a), 0.0);
+    const auto e = exact.cast(o, d, 6.0);
+    const auto b = bullet.cast(o, d, 6.0);
+    // Grazing rays (within 1 mm of tangency) may differ in hit/no-hit.
+    if (e.has_value() != b.has_value()) {
+      const auto& c = exact.cylinders()[static_cast<size_t>((e ? e : b)->obstacle_index)];
+      const Vec2 rel = c.center_m - o.head<2>();
+      const double miss_m = std::abs(rel.x() * d.y() - rel.y() * d.x()) - c.radius_m;
+      EXPECT_LT(std::abs(miss_m), 1e-3) << "ray " << k;
+      continue;
+    }
+    ++compared;
+    if (!e) continue;
+    ++hits;
+    EXPECT_EQ(e->obstacle_index, b->obstacle_index) << "ray " << k;
+    max_error_m = std::max(max_error_m, std::abs(e->distance_m - b->distance_m));
+  }
+  EXPECT_GT(hits, 300);  // enough rays actually hit something
+  EXPECT_GT(compared, 1500);
+  // Same GJK tolerance as above.
+  EXPECT_LT(max_error_m, 1e-3);
+  RecordProperty("max_distance_difference_m", std::to_string(max_error_m));
+}
+
+}  // namespace
+}  // namespace trike
