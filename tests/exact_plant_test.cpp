@@ -1,0 +1,275 @@
+// The exact analytic plant over whole runs: energy balance, rolling
+// constraints, closed forms worked by hand, convergence of the ideal steering
+// as the control period shrinks, and numerical faults.
+
+#include "model/exact_plant.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "model/numerical_fault.hpp"
+#include "test_util.hpp"
+
+namespace trike {
+namespace {
+
+using test::Near;
+constexpr double kPi = 3.14159265358979323846;
+
+std::string sci(double v) {
+  std::ostringstream o;
+  o << std::scientific << std::setprecision(3) << v;
+  return o.str();
+}
+
+ControlOutput command(double drive_torque_Nm, double steer_cmd_rad) {
+  ControlOutput c;
+  c.actuation.drive_torque_Nm = drive_torque_Nm;
+  c.actuation.steer_cmd_rad = steer_cmd_rad;
+  return c;
+}
+
+SteeringServoParams servo(SteeringMode mode) {
+  SteeringServoParams s;
+  s.mode = mode;
+  return s;
+}
+
+// Open-loop schedule: a drive torque that pushes forward, brakes and reverses
+// the speed's growth, and a steering command that swings both ways.
+double drive_torque_at(double t) { return 0.3 * std::sin(0.21 * t) + 0.15 * std::cos(0.67 * t) + 0.04; }
+double steer_cmd_at(double t) { return 0.6 * std::sin(0.35 * t) + 0.25 * std::sin(1.3 * t + 0.4); }
+
+struct RunStats {
+  double max_kinetic_J = 0.0;
+  double max_energy_error_J = 0.0;       // |T(t) - T(0) - W(t)|
+  double max_rear_lateral_mps = 0.0;     // rear axle centre, body y
+  double max_wheel_slip_mps = 0.0;       // longitudinal and front lateral slips
+  double path_length_m = 0.0;
+  double min_yaw_rate = 0.0, max_yaw_rate = 0.0;
+  double min_steer = 0.0, max_steer = 0.0;
+};
+
+// Slips recomputed from the reported state (world velocity, yaw rate, wheel
+// rates, steer), i.e. from the body velocities the plant reconstructs.
+void accumulate_slips(const TricycleParams& p, const PlanarState& s, RunStats& st) {
+  const Vec2 v = s.body_velocity_mps();
+  const double w = s.yaw_rate_radps, c = p.rear_axle_to_cm_m, half_l = p.half_track_m();
+  st.max_rear_lateral_mps = std::max(st.max_rear_lateral_mps, std::abs(v.y() - c * w));
+  const Vec2 v_A(v.x(), v.y() + (p.wheelbase_m - c) * w);
+  const double co = std::cos(s.steer_rad), si = std::sin(s.steer_rad);
+  const double slips[4] = {v.x() - half_l * w - p.rear_wheel_radius_m * s.wheel_rate_radps[1],
+                           v.x() + half_l * w - p.rear_wheel_radius_m * s.wheel_rate_radps[2],
+                           v_A.x() * co + v_A.y() * si - p.front_wheel_radius_m * s.wheel_rate_radps[0],
+                           -v_A.x() * si + v_A.y() * co};
+  for (double slip : slips) st.max_wheel_slip_mps = std::max(st.max_wheel_slip_mps, std::abs(slip));
+}
+
+RunStats run_open_loop(SteeringMode mode, const ReferenceDynamicsOptions& dyn, double duration_s) {
+  const TricycleParams p;
+  ExactPlant plant(p, servo(mode), ExactPlantOptions{}, Vec2(1.0, -2.0), 0.3, dyn);
+  const double dt = 0.01;
+  const double T0 = plant.kinetic_energy_J();
+  RunStats st;
+  Vec2 last = plant.state().position_m;
+  const int steps = static_cast<int>(std::lround(duration_s / dt));
+  for (int k = 0; k < steps; ++k) {
+    const double t = k * dt;
+    plant.advance(command(drive_torque_at(t), steer_cmd_at(t)), dt);
+    const PlanarState s = plant.state();
+    const double T = plant.kinetic_energy_J();
+    st.max_kinetic_J = std::max(st.max_kinetic_J, T);
+    st.max_energy_error_J =
+        std::max(st.max_energy_error_J, std::abs(T - T0 - plant.drive_work_J() - plant.steer_work_J()));
+    accumulate_slips(p, s, st);
+    st.path_length_m += (s.position_m - last).norm();
+    last = s.position_m;
+    st.min_yaw_rate = std::min(st.min_yaw_rate, s.yaw_rate_radps);
+    st.max_yaw_rate = std::max(st.max_yaw_rate, s.yaw_rate_radps);
+    st.min_steer = std::min(st.min_steer, s.steer_rad);
+    st.max_steer = std::max(st.max_steer, s.steer_rad);
+  }
+  return st;
+}
+
+void expect_nontrivial(const RunStats& st) {
+  ::testing::Test::RecordProperty("path_length_m", sci(st.path_length_m));
+  ::testing::Test::RecordProperty("max_kinetic_J", sci(st.max_kinetic_J));
+  ::testing::Test::RecordProperty("max_energy_error_J", sci(st.max_energy_error_J));
+  ::testing::Test::RecordProperty("max_rear_lateral_mps", sci(st.max_rear_lateral_mps));
+  ::testing::Test::RecordProperty("max_wheel_slip_mps", sci(st.max_wheel_slip_mps));
+  EXPECT_GT(st.path_length_m, 10.0);  // moves metres
+  EXPECT_GT(st.max_kinetic_J, 5.0);   // ~1 m/s on ~25 kg of rolling mass
+  EXPECT_LT(st.min_yaw_rate, -0.2);   // turns right ...
+  EXPECT_GT(st.max_yaw_rate, 0.2);    // ... and left
+}
+
+// Work of tau_1 omega_1 + tau_s delta-dot equals the kinetic-energy change.
+// The work is integrated by the same RK4 as the state; both carry the RK4
+// global error O(h^4) ~ (1e-3)^4 x the fastest time scale (the servo pole,
+// ~150 1/s, enters as (150 h)^4 ~ 5e-4 per unit of its energy share, which is
+// tiny), so 1e-8 relative to the peak kinetic energy is met with margin.
+TEST(ExactPlant, EnergyBalanceOver100sWithRealisticServo) {
+  for (bool coupled : {true, false}) {
+    ReferenceDynamicsOptions dyn;
+    dyn.steer_inertia_coupled = coupled;
+    const RunStats st = run_open_loop(SteeringMode::Realistic, dyn, 100.0);
+    expect_nontrivial(st);
+    EXPECT_LT(st.max_energy_error_J, 1e-8 * st.max_kinetic_J) << "coupled " << coupled;
+    // Constraints hold by construction on the reconstructed velocities: round-off
+    // of a few products of O(1) numbers.
+    EXPECT_LT(st.max_rear_lateral_mps, 1e-14);
+    EXPECT_LT(st.max_wheel_slip_mps, 1e-14);
+  }
+}
+
+TEST(ExactPlant, EnergyBalanceWithIdealSteeringAndRearYawInertia) {
+  // Ideal steering: the prescribed-steer torque's work plus the impulse work
+  // at each rate jump. Rear wheel yaw inertia on, as an engine's wheel bodies.
+  const TricycleParams p;
+  ReferenceDynamicsOptions dyn;
+  dyn.rear_wheel_yaw_inertia_kgm2 = rear_wheel_yaw_inertia_sphere_kgm2(p);
+  const RunStats st = run_open_loop(SteeringMode::Ideal, dyn, 100.0);
+  expect_nontrivial(st);
+  EXPECT_LT(st.max_energy_error_J, 1e-8 * st.max_kinetic_J);
+  EXPECT_LT(st.max_rear_lateral_mps, 1e-14);
+  EXPECT_LT(st.max_wheel_slip_mps, 1e-14);
+}
+
+// Effective rolling mass at fixed steering, by hand: with delta fixed, every
+// velocity is proportional to u = r_w1 omega_1 with theta-dot = u sin(d)/b:
+//   frame:        |v_O|^2 = u^2 (cos^2 d + (c sin d / b)^2),  yaw I_cm theta-dot^2
+//   front wheel:  |v_A| = u, spin (u/r_w1)^2, yaw (steering axis) J_w1 theta-dot^2
+//   rear wheels:  v_i = u (cos d -+ (l/2) sin d / b), spins (v_i/r_w2)^2
+// so T = 1/2 M_eff u^2 with M_eff the bracket below, and tau_1 omega_1 = dT/dt
+// gives u-dot = tau_1 / (r_w1 M_eff).
+double effective_rolling_mass_by_hand(const TricycleParams& p, double d) {
+  const double b = p.wheelbase_m, c = p.rear_axle_to_cm_m, l = p.track_width_m;
+  const double co = std::cos(d), si = std::sin(d), w = si / b;  // theta-dot per unit u
+  const double frame = p.frame_mass_kg * (co * co + c * c * w * w) + p.I_cm() * w * w;
+  const double front = p.front_wheel_mass_kg + p.I_w1() / std::pow(p.front_wheel_radius_m, 2) + p.J_w1() * w * w;
+  const double v2 = co - 0.5 * l * w, v3 = co + 0.5 * l * w;
+  const double rear = (p.rear_wheel_mass_kg + p.I_w2() / std::pow(p.rear_wheel_radius_m, 2)) * (v2 * v2 + v3 * v3);
+  return frame + front + rear;
+}
+
+TEST(ExactPlant, ConstantSteerConstantTorqueFromRestIsACircleWithUniformAcceleration) {
+  const TricycleParams p;
+  const double b = p.wheelbase_m, c = p.rear_axle_to_cm_m, r1 = p.front_wheel_radius_m;
+  for (double delta : {0.35, -0.8, 1.2}) {
+    const double tau1 = 0.4;
+    // Ideal steering held at delta from the start: delta-dot = 0 throughout.
+    ExactPlant plant(p, servo(SteeringMode::Ideal), ExactPlantOptions{}, Vec2(0.0, 0.0), 0.0);
+    plant.set_dynamic_state(ReferenceState{delta, 0.0, 0.0});
+    const double M_eff = effective_rolling_mass_by_hand(p, delta);
+    const double R = b / std::tan(delta);  // rear-axle radius, signed (left positive)
+    const double dt = 0.01;
+    for (int k = 1; k <= 500; ++k) {
+      plant.advance(command(tau1, delta), dt);
+      const double t = k * dt;
+      const PlanarState s = plant.state();
+      const double u = tau1 * t / (r1 * M_eff);
+      EXPECT_TRUE(Near(s.wheel_rate_radps[0] * r1, u, 1e-9)) << "delta " << delta << " t " << t;
+      // Arc length of the rear axle centre: integral of u cos(delta) dt.
+      const double arc = std::cos(delta) * tau1 * t * t / (2.0 * r1 * M_eff);
+      const double theta = arc / R;
+      // Rear axle centre on the circle of radius R about (0, R) starting at the
+      // origin heading along T (the CM starts at (0,0) so the axle at (-c, 0)).
+      const Vec2 axle_expected(-c + R * std::sin(theta), R - R * std::cos(theta));
+      const Vec2 axle = s.position_m - body_to_world(s.heading_rad) * Vec2(c, 0.0);
+      // RK4 integrates u (linear in t) and theta (quadratic) exactly; the
+      // position's O(h^4) error with h = 1 ms over curvatures <= 1/R is below
+      // 1e-12 m, so 1e-9 (the brief's) holds with three orders of margin.
+      EXPECT_TRUE(Near(s.heading_rad, theta, 1e-9, 1e-12));
+      EXPECT_NEAR(axle.x(), axle_expected.x(), 1e-9);
+      EXPECT_NEAR(axle.y(), axle_expected.y(), 1e-9);
+      EXPECT_NEAR((axle - Vec2(-c, R)).norm(), std::abs(R), 1e-9);
+    }
+  }
+}
+
+// Ideal steering is a ramp between commands; as the control period shrinks
+// the trajectory converges (first order: the ramp lags by one period) to the
+// motion under the continuous command.
+TEST(ExactPlant, IdealSteeringConvergesAsTheControlPeriodShrinks) {
+  const TricycleParams p;
+  auto final_pose = [&](double dt) {
+    ExactPlantOptions o;
+    o.substep_s = std::min(0.001, dt);
+    ExactPlant plant(p, servo(SteeringMode::Ideal), o, Vec2(0.0, 0.0), 0.0);
+    const int steps = static_cast<int>(std::lround(8.0 / dt));
+    for (int k = 0; k < steps; ++k) {
+      const double t = (k + 1) * dt;  // the command reached at the end of the period
+      plant.advance(command(0.5, 0.7 * std::sin(0.8 * t)), dt);
+    }
+    const PlanarState s = plant.state();
+    return Eigen::Vector3d(s.position_m.x(), s.position_m.y(), s.heading_rad);
+  };
+  // Commands sampled at the end of each period: the ramp interpolates the
+  // continuous command linearly, error O(dt^2) in delta, so the pose error
+  // shrinks by ~4 per halving of dt.
+  const Eigen::Vector3d reference = final_pose(0.0005);
+  double previous_error = 0.0;
+  for (double dt : {0.04, 0.02, 0.01, 0.005}) {
+    const double error = (final_pose(dt) - reference).norm();
+    RecordProperty("pose_error_dt_" + std::to_string(dt), sci(error));
+    if (previous_error > 0.0) {
+      const double ratio = previous_error / error;
+      EXPECT_GT(ratio, 3.0) << "dt " << dt;  // second order: 4 nominal
+      EXPECT_LT(ratio, 5.0) << "dt " << dt;
+    }
+    previous_error = error;
+  }
+  EXPECT_LT(previous_error, 1e-4);  // at dt = 5 ms, metres-scale path
+}
+
+TEST(ExactPlant, ReportsForcesTorqueAndStateFromTheConstraints) {
+  const TricycleParams p;
+  ExactPlant plant(p, servo(SteeringMode::Realistic), ExactPlantOptions{}, Vec2(3.0, 4.0), 1.0);
+  EXPECT_EQ(plant.name(), "exact");
+  StepReport r;
+  for (int k = 0; k < 200; ++k) r = plant.advance(command(0.5, 0.4), 0.01);
+  EXPECT_DOUBLE_EQ(r.applied_drive_torque_Nm, 0.5);
+  ASSERT_TRUE(r.forces.has_value());
+  // Front wheel spin equation (3.51) closes with the reported force and the
+  // end-of-period state: I_w1 omega-dot_1 = tau_1 - G_x1 r_w1.
+  const ReferenceDynamicsResult end =
+      reference_forward_dynamics(p, ReferenceDynamicsOptions{}, plant.dynamic_state(), 0.5, r.extras.at("steer_torque_Nm"));
+  EXPECT_NEAR(r.forces->friction_N[0].x(), end.forces.friction_N[0].x(), 1e-12);
+  EXPECT_TRUE(Near(r.extras.at("kinetic_energy_J"), plant.kinetic_energy_J(), 1e-15));
+  const PlanarState s = plant.state();
+  EXPECT_GT(s.steer_rad, 0.3);  // the servo settled near its 0.4 rad command
+  EXPECT_NEAR(s.yaw_rate_radps, s.wheel_rate_radps[0] * p.front_wheel_radius_m * std::sin(s.steer_rad) / p.wheelbase_m,
+              1e-14);
+}
+
+TEST(ExactPlant, NonFiniteInputIsANumericalFault) {
+  const TricycleParams p;
+  ExactPlant plant(p, servo(SteeringMode::Realistic), ExactPlantOptions{}, Vec2(0.0, 0.0), 0.0);
+  try {
+    plant.advance(command(std::nan(""), 0.0), 0.01);
+    FAIL() << "expected NumericalFault";
+  } catch (const NumericalFault& e) {
+    EXPECT_NE(std::string(e.what()).find("non-finite actuation"), std::string::npos) << e.what();
+  }
+  // A servo so stiff that RK4 at 1 ms is unstable (pole ~ 1e4 1/s) blows up
+  // and is reported, not returned as garbage.
+  SteeringServoParams stiff = servo(SteeringMode::Realistic);
+  stiff.stiffness_Nm_per_rad = 1e5;
+  stiff.damping_factor = 0.0;
+  ExactPlant unstable(p, stiff, ExactPlantOptions{}, Vec2(0.0, 0.0), 0.0);
+  EXPECT_THROW(
+      {
+        for (int k = 0; k < 10000; ++k) unstable.advance(command(0.1, 0.5), 0.01);
+      },
+      NumericalFault);
+}
+
+}  // namespace
+}  // namespace trike
