@@ -91,7 +91,10 @@ struct ReferenceDynamicsOptions {
   // thesis's assumption, J_w1 only in the decoupled servo J_w1 delta-ddot = tau_s.
   bool steer_inertia_coupled = true;
   // J_r, each rear wheel about the vertical through its centre, kg m^2. The
-  // thesis neglects it (0); a Bullet wheel body has one, see rear_wheel_yaw_inertia_*.
+  // thesis neglects it (0, the default). The Bullet tricycle's rear wheel
+  // bodies carry 1/2 I_w2 = 1/4 m_w2 r_w2^2 (a disc): with
+  // rear_wheel_yaw_inertia_disc_kgm2() and steer_inertia_coupled = true the
+  // reference has the same rigid bodies as the engine (its fork is massless).
   double rear_wheel_yaw_inertia_kgm2 = 0.0;
   RearLateralSplit rear_split = RearLateralSplit::EqualReaction;
 };

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 
+#include "model/exact_plant.hpp"
 #include "model/thesis_plant.hpp"
 #include "runner/exact_sensor.hpp"
 #include "scene/input_error.hpp"
@@ -25,7 +26,7 @@ std::string joined_plant_names() {
 
 const std::vector<std::string>& plant_names() {
   // PLANT NAMES: each plant area adds its name here ("exact", "bullet").
-  static const std::vector<std::string> names = {"thesis", "bullet"};
+  static const std::vector<std::string> names = {"thesis", "exact", "bullet"};
   return names;
 }
 
@@ -34,6 +35,9 @@ std::unique_ptr<Plant> make_plant(const std::string& name, const Scene& scene) {
     return std::make_unique<ThesisPlant>(scene.robot, scene.steering, scene.thesis, scene.start_position_m,
                                          heading_rad(scene));
   // PLANT "exact": the exact analytic plant's area adds its branch here.
+  if (name == "exact")
+    return std::make_unique<ExactPlant>(scene.robot, scene.steering, scene.exact, scene.start_position_m,
+                                        heading_rad(scene));
   // PLANT "bullet": the Bullet area adds its branch here.
   if (name == "bullet") return std::make_unique<BulletPlant>(scene);
   throw InputError("--plant: unknown plant '" + name + "' (valid: " + joined_plant_names() + ")");
@@ -83,7 +87,15 @@ nlohmann::json plant_settings_json(const std::string& name, const Scene& scene) 
     j["thesis"] = {{"position_integration",
                     scene.thesis.position == ThesisPositionIntegration::World ? "world" : "literal_body"}};
   }
-  if (name == "exact") j["exact"] = {{"substep_s", scene.exact.substep_s}};
+  if (name == "exact") {
+    const ReferenceDynamicsOptions dyn;  // what make_plant builds
+    j["exact"] = {{"substep_s", scene.exact.substep_s},
+                  {"steer_inertia_coupled", dyn.steer_inertia_coupled},
+                  {"rear_wheel_yaw_inertia_kgm2", dyn.rear_wheel_yaw_inertia_kgm2},
+                  {"rear_lateral_split",
+                   dyn.rear_split == RearLateralSplit::EqualReaction ? "equal_reaction" : "equal_friction"},
+                  {"ideal_steering", "linear ramp between commands"}};
+  }
   if (name == "bullet") {
     j["bullet"] = {{"physics_step_s", scene.bullet.physics_step_s},
                    {"solver_iterations", scene.bullet.solver_iterations},
