@@ -1,0 +1,148 @@
+// Cost of the Bullet plant: a bare physics step of the world beside the
+// closed loop (range ring and thesis controller every control period, the
+// plant's contact readout every physics step), and the cost per ray of the
+// ring's exact caster and of Bullet's filtered rayTest.
+//
+// Scene: four obstacles round a circular drive; the tricycle turns at
+// delta = 0.2 rad (bare) or drives to a goal under the controller (closed
+// loop), restarted every 20 s of simulated time outside the timing.
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <memory>
+#include <numbers>
+
+#include "bullet_world/bullet_plant.hpp"
+#include "bullet_world/range_ring.hpp"
+#include "controller/thesis_controller.hpp"
+
+namespace trike {
+namespace {
+
+constexpr double kControlPeriod_s = 0.01;
+constexpr int kPeriodsPerRun = 2000;  // 20 s
+
+Scene bench_scene() {
+  Scene s;
+  s.name = "bench";
+  s.start_position_m = Vec2(1.0, 1.0);
+  s.goal_position_m = Vec2(8.0, 6.0);
+  s.attraction.stiffness_N_per_m = 1.5;
+  s.attraction.damping_Ns_per_m = 2.0 * std::sqrt(1.5 * 20.0);
+  s.steering.mode = SteeringMode::Realistic;
+  s.steering.stiffness_Nm_per_rad = 0.5;
+  s.obstacles = {Obstacle{Vec2(4.0, 2.0), 0.5, 0.5}, Obstacle{Vec2(5.0, 6.0), 0.7, 0.5},
+                 Obstacle{Vec2(8.0, 2.5), 0.4, 0.5}, Obstacle{Vec2(2.0, 5.0), 0.6, 0.5}};
+  s.sensor.kind = SensorKind::Raycast;
+  s.sensor.rays = 24;
+  s.sensor.range_m = 3.0;
+  s.repulsion.influence_radius_m = 1.5;
+  return s;
+}
+
+ControllerParams controller_params(const Scene& s) {
+  ControllerParams p;
+  p.attraction = s.attraction;
+  p.repulsion = s.repulsion;
+  p.goal_m = s.goal_position_m;
+  p.control_period_s = s.control_period_s;
+  return p;
+}
+
+// Bare stepSimulation of the same world: one physics step, nothing else.
+void BM_BulletBareStep(benchmark::State& state) {
+  const Scene scene = bench_scene();
+  std::unique_ptr<BulletPlant> plant;
+  int steps = 0;
+  for (auto _ : state) {
+    if (steps % (kPeriodsPerRun * 10) == 0) {
+      state.PauseTiming();
+      plant = std::make_unique<BulletPlant>(scene);
+      ControlOutput spin_up;
+      spin_up.actuation = {0.3, 0.2};
+      for (int k = 0; k < 100; ++k) plant->advance(spin_up, kControlPeriod_s);  // rolling, steered
+      state.ResumeTiming();
+    }
+    plant->world().step();
+    ++steps;
+  }
+  state.counters["us_per_physics_step"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * 1e-6, benchmark::Counter::kIsRate |
+                                                                             benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_BulletBareStep);
+
+// Closed loop: per control period the ring (24 rays), the controller, and
+// plant.advance (10 physics steps with torques, servo and contact readout).
+void BM_BulletClosedLoop(benchmark::State& state) {
+  const Scene scene = bench_scene();
+  std::unique_ptr<BulletPlant> plant;
+  std::unique_ptr<ObstacleSensor> ring = make_raycast_sensor(scene);
+  ThesisController controller(scene.robot, controller_params(scene));
+  const int substeps = static_cast<int>(std::lround(kControlPeriod_s / scene.bullet.physics_step_s));
+  int periods = 0;
+  for (auto _ : state) {
+    if (periods % kPeriodsPerRun == 0) {
+      state.PauseTiming();
+      plant = std::make_unique<BulletPlant>(scene);
+      controller.reset();
+      state.ResumeTiming();
+    }
+    const PlanarState s = plant->state();
+    const auto points = ring->sense(s);
+    const ControlOutput out = controller.update(s, points);
+    benchmark::DoNotOptimize(plant->advance(out, kControlPeriod_s));
+    ++periods;
+  }
+  state.counters["us_per_physics_step"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * substeps * 1e-6,
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_BulletClosedLoop);
+
+// One 3 m ray of the ring against the scene's four obstacles.
+template <class MakeCaster>
+void ray_bench(benchmark::State& state, MakeCaster make) {
+  const Scene scene = bench_scene();
+  BulletPlant plant(scene);
+  const auto caster = make(scene, plant);
+  const Eigen::Vector3d origin(3.0, 3.0, scene.bullet.cm_height_m);
+  int k = 0, hits = 0;
+  for (auto _ : state) {
+    const double a = (k++ % 24) * (2.0 * std::numbers::pi / 24.0);
+    const auto hit = caster->cast(origin, Eigen::Vector3d(std::cos(a), std::sin(a), 0.0), 3.0);
+    hits += hit.has_value();
+    benchmark::DoNotOptimize(hit);
+  }
+  state.counters["us_per_ray"] = benchmark::Counter(static_cast<double>(state.iterations()) * 1e-6,
+                                                    benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["hit_fraction"] = static_cast<double>(hits) / static_cast<double>(state.iterations());
+}
+
+void BM_RayExactCylinders(benchmark::State& state) {
+  ray_bench(state, [](const Scene& s, BulletPlant&) {
+    return std::make_unique<CylinderRayCaster>(scene_cylinders(s.obstacles, s.bullet.obstacle_height_m));
+  });
+}
+BENCHMARK(BM_RayExactCylinders);
+
+void BM_RayBulletRayTest(benchmark::State& state) {
+  ray_bench(state, [](const Scene&, BulletPlant& plant) { return std::make_unique<BulletRayCaster>(plant.world()); });
+}
+BENCHMARK(BM_RayBulletRayTest);
+
+// The whole ring (24 rays, closest hit per obstacle) per control period.
+void BM_RangeRingSense(benchmark::State& state) {
+  const Scene scene = bench_scene();
+  auto ring = make_raycast_sensor(scene);
+  PlanarState s;
+  s.position_m = Vec2(3.0, 3.0);
+  for (auto _ : state) benchmark::DoNotOptimize(ring->sense(s));
+}
+BENCHMARK(BM_RangeRingSense);
+
+}  // namespace
+}  // namespace trike
+
+BENCHMARK_MAIN();
