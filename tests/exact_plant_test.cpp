@@ -4,6 +4,8 @@
 
 #include "model/exact_plant.hpp"
 
+#include "controller/thesis_controller.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -269,6 +271,57 @@ TEST(ExactPlant, NonFiniteInputIsANumericalFault) {
         for (int k = 0; k < 10000; ++k) unstable.advance(command(0.1, 0.5), 0.01);
       },
       NumericalFault);
+}
+
+
+// Closed loop: the thesis controller (impedance, Block A steering, Block B
+// torque) drives the exact plant through the Plant interface, free motion from
+// I(1, 1) to D(10, 10) as in Fig. 5.1 with the gains of the thesis scenes.
+// If the plant realised the commanded acceleration exactly, the CM would obey
+// R-ddot = (K/m)(D - R) - (B/m) R-dot: critically damped with
+// omega = sqrt(K/m), reaching 0.1 m of D when (1 + omega t) e^(-omega t) =
+// 0.1 / |D - I|, i.e. at 25.25 s. The robot starts heading along T, 45 deg off
+// the goal, and must turn first; Block B's torque then realises the
+// acceleration up to R1 of ERRATA.md (steering inertia, ~1e-3 N m).
+TEST(ExactPlant, ClosedLoopFreeMotionRealisesTheImpedance) {
+  const TricycleParams p;
+  ControllerParams cp;
+  cp.attraction.stiffness_N_per_m = 1.5;
+  cp.attraction.damping_Ns_per_m = 2.0 * std::sqrt(1.5 * p.frame_mass_kg);
+  cp.goal_m = Vec2(10.0, 10.0);
+  cp.control_period_s = 0.01;
+  const double omega = std::sqrt(cp.attraction.stiffness_N_per_m / p.frame_mass_kg);
+  const double target = 0.1 / (cp.goal_m - Vec2(1.0, 1.0)).norm();
+  double x = 5.0;  // solve (1 + x) e^-x = target by Newton: d/dx = -x e^-x
+  for (int i = 0; i < 50; ++i) x -= ((1.0 + x) * std::exp(-x) - target) / (-x * std::exp(-x));
+  const double impedance_reach_s = x / omega;
+  ASSERT_NEAR(impedance_reach_s, 25.25, 0.01);
+
+  for (SteeringMode mode : {SteeringMode::Ideal, SteeringMode::Realistic}) {
+    SteeringServoParams sv = servo(mode);
+    sv.stiffness_Nm_per_rad = 0.5;  // the thesis scenes' k_s
+    ExactPlant plant(p, sv, ExactPlantOptions{}, Vec2(1.0, 1.0), 0.0);
+    ThesisController controller(p, cp);
+    double reach_s = -1.0, max_speed = 0.0;
+    for (int k = 0; k < 20000 && reach_s < 0.0; ++k) {
+      const PlanarState s = plant.state();
+      max_speed = std::max(max_speed, s.velocity_mps.norm());
+      if ((s.position_m - cp.goal_m).norm() < 0.1) reach_s = k * cp.control_period_s;
+      plant.advance(controller.update(s, {}), cp.control_period_s);
+    }
+    RecordProperty(mode == SteeringMode::Ideal ? "reach_ideal_s" : "reach_realistic_s", sci(reach_s));
+    ASSERT_GT(reach_s, 0.0) << "never reached the goal";
+    EXPECT_LT(max_speed, 1.5);  // the impedance's peak speed is omega |D - I| / e = 1.28 m/s
+    if (mode == SteeringMode::Ideal) {
+      // Measured 26.06 s: the impedance's 25.25 s plus the initial turn.
+      EXPECT_GT(reach_s, impedance_reach_s - 0.5);
+      EXPECT_LT(reach_s, impedance_reach_s * 1.1);
+    } else {
+      // The k_s = 0.5 N m/rad servo lags the steering commands and the path
+      // weaves (measured 107 s); the scene's duration is 200 s.
+      EXPECT_LT(reach_s, 200.0);
+    }
+  }
 }
 
 }  // namespace
