@@ -113,10 +113,11 @@ void expect_nontrivial(const RunStats& st) {
 }
 
 // Work of tau_1 omega_1 + tau_s delta-dot equals the kinetic-energy change.
-// The work is integrated by the same RK4 as the state; both carry the RK4
-// global error O(h^4) ~ (1e-3)^4 x the fastest time scale (the servo pole,
-// ~150 1/s, enters as (150 h)^4 ~ 5e-4 per unit of its energy share, which is
-// tiny), so 1e-8 relative to the peak kinetic energy is met with margin.
+// The work is integrated by the same RK4 (h = 1 ms) as the state, so the
+// balance holds to the RK4 global error O(h^4), dominated by the servo's fast
+// pole (~150 1/s, h lambda = 0.15) in the realistic case. Measured over 100 s:
+// 1.9e-8 J of a 174 J peak (1e-10 relative) realistic, 3.5e-12 J ideal; the
+// issue's 1e-8 relative keeps two orders of margin.
 TEST(ExactPlant, EnergyBalanceOver100sWithRealisticServo) {
   for (bool coupled : {true, false}) {
     ReferenceDynamicsOptions dyn;
@@ -187,7 +188,7 @@ TEST(ExactPlant, ConstantSteerConstantTorqueFromRestIsACircleWithUniformAccelera
       const Vec2 axle = s.position_m - body_to_world(s.heading_rad) * Vec2(c, 0.0);
       // RK4 integrates u (linear in t) and theta (quadratic) exactly; the
       // position's O(h^4) error with h = 1 ms over curvatures <= 1/R is below
-      // 1e-12 m, so 1e-9 (the brief's) holds with three orders of margin.
+      // 1e-12 m, so 1e-9 (the issue's) holds with three orders of margin.
       EXPECT_TRUE(Near(s.heading_rad, theta, 1e-9, 1e-12));
       EXPECT_NEAR(axle.x(), axle_expected.x(), 1e-9);
       EXPECT_NEAR(axle.y(), axle_expected.y(), 1e-9);

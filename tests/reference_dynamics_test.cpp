@@ -174,7 +174,7 @@ TEST(ReferenceDynamics, InverseOfForwardReproducesTheCommandedAcceleration) {
       const ReferenceState s{cmd.steer_rad, cmd.rolling_speed_mps, inv.steer_rate_radps};
       const ReferenceDynamicsResult fwd =
           reference_forward_dynamics(p, o, s, inv.dynamics.drive_torque_Nm, inv.dynamics.steer_torque_Nm);
-      // The brief's 1e-10 on accelerations of O(1) m/s^2 (delta-dot reaches
+      // The 1e-10 on accelerations of O(1) m/s^2 (delta-dot reaches
       // ~40 rad/s at u = 0.05 m/s, so the products reach O(100)).
       EXPECT_NEAR(fwd.cm_accel_body_mps2.x(), cmd.cm_accel_body_mps2.x(), 1e-10);
       EXPECT_NEAR(fwd.cm_accel_body_mps2.y(), cmd.cm_accel_body_mps2.y(), 1e-10);

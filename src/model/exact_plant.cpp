@@ -1,5 +1,6 @@
 #include "model/exact_plant.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -22,7 +23,7 @@ Vec<N> rk4_step(const F& f, double t, const Vec<N>& y, double h) {
   return y + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
 }
 
-// CM world velocity and yaw rate of the pose equations.
+// CM world velocity from the rolling constraints (pose equations).
 Vec2 cm_world_velocity(const TricycleParams& p, const ReferenceState& s, double heading_rad) {
   return body_to_world(heading_rad) * reference_twist(p, s).cm_velocity_body_mps;
 }
