@@ -131,11 +131,11 @@ PlanarState BulletPlant::state() const {
   return s;
 }
 
-void BulletPlant::physics_step(const Actuation& actuation) {
+void BulletPlant::physics_step(const Actuation& actuation, double steer_target_rad) {
   btMultiBody& mb = tricycle_->body();
   mb.addJointTorque(tricycle_link::front_wheel, actuation.drive_torque_Nm);
   if (steering_motor_) {
-    steering_motor_->setPositionTarget(actuation.steer_cmd_rad, 1.0);
+    steering_motor_->setPositionTarget(steer_target_rad, 1.0);
   } else {
     const double tau_s = servo_.torque_Nm(actuation.steer_cmd_rad, mb.getJointPos(tricycle_link::fork),
                                           mb.getJointVel(tricycle_link::fork), params_.J_w1());
@@ -177,11 +177,14 @@ StepReport BulletPlant::advance(const ControlOutput& control, double dt_s) {
 
   std::array<Eigen::Vector3d, 3> force_sum_N{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
                                              Eigen::Vector3d::Zero()};
+  const double ramp_from_rad = previous_steer_cmd_rad_, ramp_to_rad = control.actuation.steer_cmd_rad;
   for (int k = 0; k < steps; ++k) {
-    physics_step(control.actuation);
+    physics_step(control.actuation, ramp_from_rad + (ramp_to_rad - ramp_from_rad) * (k + 1) / steps);
     const auto contacts = tricycle_->ground_contacts();
     for (size_t w = 0; w < 3; ++w) force_sum_N[w] += contacts[w].force_N;
   }
+
+  previous_steer_cmd_rad_ = ramp_to_rad;
 
   StepReport report;
   report.applied_drive_torque_Nm = control.actuation.drive_torque_Nm;

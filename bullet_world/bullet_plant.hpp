@@ -8,8 +8,12 @@
 // clears joint torques after every step) and the steering servo acts:
 //   ideal:     an implicit btMultiBodyJointMotor with position gain 1 and
 //              velocity gain 1, i.e. the fork's target rate is
-//              (delta_r - delta)/h, so delta reaches delta_r in one physics
-//              step h (the thesis's J_w1 = 0 servo, up to one step);
+//              (target - delta)/h, so delta reaches the target within one
+//              physics step h. The target ramps linearly from the previous
+//              command to delta_r over the control period, as the exact
+//              plant's ideal servo does (src/model/exact_plant.hpp), so delta
+//              reaches delta_r at the end of the period without an impulsive
+//              steering rate;
 //   realistic: the steering torque k_s (delta_r - delta) - b_s delta-dot of
 //              SteeringServoParams::torque_Nm on the fork joint. Bullet's
 //              explicit joint torque is stable only while the servo's fast
@@ -75,8 +79,10 @@ class BulletPlant : public Plant {
   const TricycleMultiBody& tricycle() const { return *tricycle_; }
   double time_s() const { return time_s_; }
 
-  // One physics step under the given actuation (what advance() repeats).
-  void physics_step(const Actuation& actuation);
+  // One physics step under the given actuation, the ideal servo holding
+  // the fork at steer_target_rad (what advance() repeats).
+  void physics_step(const Actuation& actuation, double steer_target_rad);
+  void physics_step(const Actuation& actuation) { physics_step(actuation, actuation.steer_cmd_rad); }
 
  private:
   void check_finite() const;
@@ -90,6 +96,7 @@ class BulletPlant : public Plant {
   double start_cm_height_m_ = 0.0;
   double time_s_ = 0.0;
   double heading_unwrapped_rad_ = 0.0;
+  double previous_steer_cmd_rad_ = 0.0;  // start of the ideal servo's ramp
 };
 
 // Fast pole of the realistic steering servo, 1/s (see BulletPlant).
