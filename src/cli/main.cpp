@@ -6,6 +6,7 @@
 #include <exception>
 #include <iostream>
 
+#include "cli/render_command.hpp"
 #include "cli/replay_command.hpp"
 #include "cli/run_command.hpp"
 #include "cli/run_support.hpp"
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
 
   add_run_command(app);
   add_replay_command(app);
+  add_render_command(app);
 
   try {
     app.parse(argc, argv);

@@ -7,3 +7,8 @@ target_link_libraries(trike_bench_model PRIVATE trike_model benchmark::benchmark
 # Bullet plant: bare physics step vs closed loop, cost per ray.
 add_executable(trike_bench_bullet bullet_bench.cpp)
 target_link_libraries(trike_bench_bullet PRIVATE trike_bullet benchmark::benchmark trike_warnings)
+
+# Offscreen rendering: top and chase frames per second, 90 s run to MP4.
+add_executable(trike_bench_render render_bench.cpp)
+target_include_directories(trike_bench_render PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(trike_bench_render PRIVATE trike_render nlohmann_json::nlohmann_json benchmark::benchmark trike_warnings)

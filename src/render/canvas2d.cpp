@@ -1,0 +1,146 @@
+#include "render/canvas2d.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace trike::render {
+namespace {
+
+std::uint8_t to_byte(float f) { return static_cast<std::uint8_t>(std::clamp(f, 0.0f, 1.0f) * 255.0f + 0.5f); }
+constexpr float kTwoPi = 6.28318530718f;
+
+}  // namespace
+
+Color rgb_hex(std::uint32_t hex, float alpha) {
+  return {((hex >> 16) & 0xFF) / 255.0f, ((hex >> 8) & 0xFF) / 255.0f, (hex & 0xFF) / 255.0f, alpha};
+}
+
+int circle_segments(float radius_px) { return std::clamp(static_cast<int>(radius_px * 1.5f), 12, 128); }
+
+void Canvas2D::push(P2 p, Color c) {
+  v_.push_back({p.x, p.y, 0.0f, 0.0f, to_byte(c.r), to_byte(c.g), to_byte(c.b), to_byte(c.a)});
+}
+
+void Canvas2D::push_glyph(P2 p, Color c, float u, float v) {
+  glyph_v_.push_back({p.x, p.y, u, v, to_byte(c.r), to_byte(c.g), to_byte(c.b), to_byte(c.a)});
+}
+
+void Canvas2D::triangle(P2 a, P2 b, P2 c, Color color) {
+  push(a, color);
+  push(b, color);
+  push(c, color);
+}
+
+void Canvas2D::rect(float x0, float y0, float x1, float y1, Color color) {
+  triangle({x0, y0}, {x1, y0}, {x1, y1}, color);
+  triangle({x0, y0}, {x1, y1}, {x0, y1}, color);
+}
+
+void Canvas2D::convex(const std::vector<P2>& points, Color color) {
+  for (std::size_t i = 1; i + 1 < points.size(); ++i) triangle(points[0], points[i], points[i + 1], color);
+}
+
+void Canvas2D::line(P2 a, P2 b, float width_px, Color color) { polyline({a, b}, width_px, color, false); }
+
+void Canvas2D::polyline(const std::vector<P2>& pts, float width_px, Color color, bool closed) {
+  const std::size_t n = pts.size();
+  if (n < 2) return;
+  const float h = 0.5f * width_px;
+  // Offset of the outline at vertex i: along the bisector of the adjacent
+  // segment normals, lengthened by 1/cos(half angle), clamped for sharp turns.
+  auto normal = [&](std::size_t i, std::size_t j) {
+    float dx = pts[j].x - pts[i].x, dy = pts[j].y - pts[i].y;
+    const float len = std::hypot(dx, dy);
+    if (len < 1e-6f) return P2{0, 0};
+    return P2{-dy / len, dx / len};
+  };
+  std::vector<P2> offset(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool has_prev = closed || i > 0, has_next = closed || i + 1 < n;
+    P2 n0 = has_prev ? normal((i + n - 1) % n, i) : P2{0, 0};
+    P2 n1 = has_next ? normal(i, (i + 1) % n) : P2{0, 0};
+    if (!has_prev) n0 = n1;
+    if (!has_next) n1 = n0;
+    P2 m{n0.x + n1.x, n0.y + n1.y};
+    const float ml = std::hypot(m.x, m.y);
+    if (ml < 1e-6f) {
+      offset[i] = {n0.x * h, n0.y * h};
+      continue;
+    }
+    m = {m.x / ml, m.y / ml};
+    const float cos_half = std::max(m.x * n1.x + m.y * n1.y, 0.25f);
+    offset[i] = {m.x * h / cos_half, m.y * h / cos_half};
+  }
+  const std::size_t segments = closed ? n : n - 1;
+  for (std::size_t s = 0; s < segments; ++s) {
+    const std::size_t i = s, j = (s + 1) % n;
+    const P2 a0{pts[i].x + offset[i].x, pts[i].y + offset[i].y}, a1{pts[i].x - offset[i].x, pts[i].y - offset[i].y};
+    const P2 b0{pts[j].x + offset[j].x, pts[j].y + offset[j].y}, b1{pts[j].x - offset[j].x, pts[j].y - offset[j].y};
+    triangle(a0, b0, b1, color);
+    triangle(a0, b1, a1, color);
+  }
+}
+
+void Canvas2D::dashed(const std::vector<P2>& pts, float width_px, float dash_px, float gap_px, Color color) {
+  float phase = 0.0f;  // distance into the current dash+gap period
+  const float period = dash_px + gap_px;
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+    const P2 a = pts[i], b = pts[i + 1];
+    const float len = std::hypot(b.x - a.x, b.y - a.y);
+    float s = 0.0f;
+    while (s < len) {
+      const bool in_dash = phase < dash_px;
+      const float step = std::min(len - s, in_dash ? dash_px - phase : period - phase);
+      if (in_dash) {
+        const float t0 = s / len, t1 = (s + step) / len;
+        line({a.x + (b.x - a.x) * t0, a.y + (b.y - a.y) * t0}, {a.x + (b.x - a.x) * t1, a.y + (b.y - a.y) * t1},
+             width_px, color);
+      }
+      s += step;
+      phase = std::fmod(phase + step, period);
+    }
+  }
+}
+
+void Canvas2D::disc(P2 c, float r, Color color, int segments) {
+  if (segments <= 0) segments = circle_segments(r);
+  for (int i = 0; i < segments; ++i) {
+    const float a0 = kTwoPi * i / segments, a1 = kTwoPi * (i + 1) / segments;
+    triangle(c, {c.x + r * std::cos(a0), c.y + r * std::sin(a0)}, {c.x + r * std::cos(a1), c.y + r * std::sin(a1)},
+             color);
+  }
+}
+
+void Canvas2D::ring(P2 c, float r, float width_px, Color color, int segments) {
+  if (segments <= 0) segments = circle_segments(r);
+  std::vector<P2> pts(segments);
+  for (int i = 0; i < segments; ++i)
+    pts[i] = {c.x + r * std::cos(kTwoPi * i / segments), c.y + r * std::sin(kTwoPi * i / segments)};
+  polyline(pts, width_px, color, true);
+}
+
+void Canvas2D::text(const std::string& s, float x, float y, int face, Color color, Align align) {
+  if (!font_) return;
+  if (align != Align::Left) {
+    const float w = font_->text_width(face, s);
+    x -= (align == Align::Center) ? 0.5f * w : w;
+  }
+  glyphs_.clear();
+  font_->layout(face, s, x, y, glyphs_);
+  for (const GlyphQuad& q : glyphs_) {
+    push_glyph({q.x0, q.y0}, color, q.u0, q.v0);
+    push_glyph({q.x1, q.y0}, color, q.u1, q.v0);
+    push_glyph({q.x1, q.y1}, color, q.u1, q.v1);
+    push_glyph({q.x0, q.y0}, color, q.u0, q.v0);
+    push_glyph({q.x1, q.y1}, color, q.u1, q.v1);
+    push_glyph({q.x0, q.y1}, color, q.u0, q.v1);
+  }
+}
+
+void Canvas2D::text_middle(const std::string& s, float x, float y, int face, Color color, Align align) {
+  if (!font_) return;
+  // Digits and capitals are about 0.72 of the pixel size tall in DejaVu Sans.
+  text(s, x, y + 0.36f * font_->pixel_size(face), face, color, align);
+}
+
+}  // namespace trike::render

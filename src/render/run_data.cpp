@@ -1,0 +1,233 @@
+#include "render/run_data.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <numbers>
+#include <sstream>
+
+#include "scene/input_error.hpp"
+
+namespace trike::render {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::vector<std::string_view> split_fields(std::string_view line) {
+  std::vector<std::string_view> out;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', start);
+    out.push_back(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  return s;
+}
+
+double wrap_pi(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
+
+}  // namespace
+
+TrajectoryTable TrajectoryTable::read_csv(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file.string() + ": cannot read the trajectory");
+  TrajectoryTable table;
+  table.file_ = file.string();
+  std::string line;
+  if (!std::getline(in, line)) throw InputError(file.string() + ":1: empty file, expected a header row");
+  for (std::string_view name : split_fields(line)) table.names_.emplace_back(trim(name));
+  table.columns_.resize(table.names_.size());
+  std::size_t line_no = 1;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (trim(line).empty()) continue;
+    const auto fields = split_fields(line);
+    if (fields.size() != table.names_.size())
+      throw InputError(file.string() + ":" + std::to_string(line_no) + ": " + std::to_string(fields.size()) +
+                       " fields, the header has " + std::to_string(table.names_.size()));
+    for (std::size_t c = 0; c < fields.size(); ++c) {
+      const std::string_view f = trim(fields[c]);
+      double value = kNaN;
+      if (!f.empty()) {
+        const auto [end, ec] = std::from_chars(f.data(), f.data() + f.size(), value);
+        if (ec != std::errc() || end != f.data() + f.size())
+          throw InputError(file.string() + ":" + std::to_string(line_no) + ": column " + table.names_[c] +
+                           ": '" + std::string(f) + "' is not a number");
+      }
+      table.columns_[c].push_back(value);
+    }
+    ++table.rows_;
+  }
+  return table;
+}
+
+bool TrajectoryTable::has(const std::string& name) const { return find(name) != nullptr; }
+
+const std::vector<double>* TrajectoryTable::find(const std::string& name) const {
+  const auto it = std::find(names_.begin(), names_.end(), name);
+  return it == names_.end() ? nullptr : &columns_[static_cast<std::size_t>(it - names_.begin())];
+}
+
+const std::vector<double>& TrajectoryTable::column(const std::string& name) const {
+  if (const auto* c = find(name)) return *c;
+  throw InputError(file_ + ": missing column " + name);
+}
+
+std::size_t RunTrack::row_at(double time_s) const {
+  if (t_s.empty() || time_s <= t_s.front()) return 0;
+  const auto it = std::upper_bound(t_s.begin(), t_s.end(), time_s);
+  return static_cast<std::size_t>(it - t_s.begin()) - 1;
+}
+
+RunTrack::Pose RunTrack::pose_at(double time_s) const {
+  const std::size_t i = row_at(time_s);
+  if (i + 1 >= t_s.size() || time_s <= t_s[i])
+    return {position_m[i], heading_rad[i], steer_rad[i], wheel_angle_rad[i]};
+  const double s = (time_s - t_s[i]) / (t_s[i + 1] - t_s[i]);
+  Pose p;
+  p.position_m = position_m[i] + s * (position_m[i + 1] - position_m[i]);
+  p.heading_rad = heading_rad[i] + s * wrap_pi(heading_rad[i + 1] - heading_rad[i]);
+  p.steer_rad = steer_rad[i] + s * (steer_rad[i + 1] - steer_rad[i]);
+  for (int w = 0; w < 3; ++w)
+    p.wheel_angle_rad[w] = wheel_angle_rad[i][w] + s * (wheel_angle_rad[i + 1][w] - wheel_angle_rad[i][w]);
+  return p;
+}
+
+namespace {
+
+Vec2 read_vec2(const nlohmann::json& j, const std::string& file, const char* key) {
+  if (!j.is_array() || j.size() != 2 || !j[0].is_number() || !j[1].is_number())
+    throw InputError(file + ": key " + key + ": expected [x, y] in metres");
+  return {j[0].get<double>(), j[1].get<double>()};
+}
+
+void read_summary(const fs::path& file, RunTrack& track) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file.string() + ": cannot read the run summary");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(file.string() + ": " + e.what());
+  }
+  const std::string f = file.string();
+  try {
+    track.plant = j.value("plant", std::string());
+    if (j.contains("outcome") && j["outcome"].is_string()) track.outcome = j["outcome"].get<std::string>();
+    if (!j.contains("scene")) throw InputError(f + ": missing key scene");
+    const nlohmann::json& s = j["scene"];
+    SceneGeometry& g = track.scene;
+    g.name = s.value("name", std::string());
+    if (s.contains("start_position_m")) g.start_position_m = read_vec2(s["start_position_m"], f, "scene.start_position_m");
+    g.start_heading_deg = s.value("start_heading_deg", 0.0);
+    if (s.contains("goal_position_m")) g.goal_position_m = read_vec2(s["goal_position_m"], f, "scene.goal_position_m");
+    g.goal_tolerance_m = s.value("goal_tolerance_m", 0.1);
+    g.influence_radius_m = s.value("influence_radius_m", 0.0);
+    for (const nlohmann::json& o : s.value("obstacles", nlohmann::json::array())) {
+      ObstacleShape ob;
+      ob.center_m = read_vec2(o.at("center_m"), f, "scene.obstacles[].center_m");
+      ob.radius_m = o.at("radius_m").get<double>();
+      ob.height_m = o.value("height_m", 0.5);
+      g.obstacles.push_back(ob);
+    }
+    if (j.contains("settings") && j["settings"].is_object()) {
+      // The sensor settings may sit at the top of settings or under "sensor".
+      const nlohmann::json& st = j["settings"];
+      const nlohmann::json& sensor = st.contains("sensor") && st["sensor"].is_object() ? st["sensor"] : st;
+      if (sensor.contains("rays") && sensor["rays"].is_number()) track.sensor_rays = sensor["rays"].get<int>();
+      if (sensor.contains("range_m") && sensor["range_m"].is_number())
+        track.sensor_range_m = sensor["range_m"].get<double>();
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(f + ": " + e.what());
+  }
+}
+
+}  // namespace
+
+RunTrack load_run(const fs::path& run_dir) {
+  RunTrack track;
+  track.dir = run_dir;
+  read_summary(run_dir / "summary.json", track);
+  const fs::path csv = run_dir / "trajectory.csv";
+  const TrajectoryTable table = TrajectoryTable::read_csv(csv);
+  if (table.rows() == 0) throw InputError(csv.string() + ": no rows after the header");
+  if (track.plant.empty()) track.plant = run_dir.filename().string();
+  const auto& t = table.column("t_s");
+  const auto& x = table.column("x_m");
+  const auto& y = table.column("y_m");
+  const auto& heading = table.column("heading_rad");
+  const auto* steer = table.find("steer_rad");
+  const auto* sx = table.find("sensed_x_m");
+  const auto* sy = table.find("sensed_y_m");
+  const std::vector<double>* angle[3] = {table.find("wheel1_angle_rad"), table.find("wheel2_angle_rad"),
+                                         table.find("wheel3_angle_rad")};
+  const std::vector<double>* omega[3] = {table.find("omega1_radps"), table.find("omega2_radps"),
+                                         table.find("omega3_radps")};
+  const std::size_t n = table.rows();
+  track.t_s.resize(n);
+  track.position_m.resize(n);
+  track.heading_rad.resize(n);
+  track.steer_rad.resize(n);
+  track.wheel_angle_rad.resize(n);
+  track.sensed_m.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(t[i]) || !std::isfinite(x[i]) || !std::isfinite(y[i]) || !std::isfinite(heading[i]))
+      throw InputError(csv.string() + ":" + std::to_string(i + 2) + ": t_s, x_m, y_m and heading_rad must be numbers");
+    if (i > 0 && t[i] < t[i - 1])
+      throw InputError(csv.string() + ":" + std::to_string(i + 2) + ": t_s decreases");
+    track.t_s[i] = t[i];
+    track.position_m[i] = {x[i], y[i]};
+    track.heading_rad[i] = heading[i];
+    track.steer_rad[i] = (steer && std::isfinite((*steer)[i])) ? (*steer)[i] : 0.0;
+    if (sx && sy && std::isfinite((*sx)[i]) && std::isfinite((*sy)[i])) track.sensed_m[i] = Vec2((*sx)[i], (*sy)[i]);
+    for (int w = 0; w < 3; ++w) {
+      double a = 0.0;
+      if (angle[w] && std::isfinite((*angle[w])[i])) {
+        a = (*angle[w])[i];
+      } else if (omega[w] && i > 0) {
+        // Spin angle by the trapezoidal rule over the recorded wheel rates.
+        const double w0 = std::isfinite((*omega[w])[i - 1]) ? (*omega[w])[i - 1] : 0.0;
+        const double w1 = std::isfinite((*omega[w])[i]) ? (*omega[w])[i] : 0.0;
+        a = track.wheel_angle_rad[i - 1][w] + 0.5 * (w0 + w1) * (t[i] - t[i - 1]);
+      }
+      track.wheel_angle_rad[i][w] = a;
+    }
+  }
+  return track;
+}
+
+std::vector<RunTrack> load_runs(const fs::path& dir) {
+  if (!fs::is_directory(dir)) throw InputError(dir.string() + ": not a directory");
+  if (fs::exists(dir / "trajectory.csv")) return {load_run(dir)};
+  std::vector<fs::path> subdirs;
+  for (const auto& entry : fs::directory_iterator(dir))
+    if (entry.is_directory() && fs::exists(entry.path() / "trajectory.csv")) subdirs.push_back(entry.path());
+  if (subdirs.empty())
+    throw InputError(dir.string() + ": neither a run directory (trajectory.csv, summary.json) nor a compare "
+                     "directory (one such directory per plant)");
+  auto rank = [](const fs::path& p) {
+    const std::string n = p.filename().string();
+    return n == "thesis" ? 0 : n == "exact" ? 1 : n == "bullet" ? 2 : 3;
+  };
+  std::sort(subdirs.begin(), subdirs.end(), [&](const fs::path& a, const fs::path& b) {
+    return rank(a) != rank(b) ? rank(a) < rank(b) : a.filename() < b.filename();
+  });
+  std::vector<RunTrack> runs;
+  for (const fs::path& p : subdirs) runs.push_back(load_run(p));
+  return runs;
+}
+
+}  // namespace trike::render
