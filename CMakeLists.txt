@@ -44,6 +44,7 @@ add_subdirectory(src/recording)
 add_subdirectory(bullet_world)
 add_subdirectory(src/render)
 add_subdirectory(src/runner)
+add_subdirectory(src/batch)
 add_subdirectory(src/cli)
 
 if(TRIKE_BUILD_TESTS)

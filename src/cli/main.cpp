@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "cli/render_command.hpp"
+#include "cli/batch_command.hpp"
 #include "cli/replay_command.hpp"
 #include "cli/run_command.hpp"
 #include "cli/run_support.hpp"
@@ -20,6 +21,7 @@ int main(int argc, char** argv) {
 
   add_run_command(app);
   add_replay_command(app);
+  add_batch_command(app);
   add_render_command(app);
 
   try {

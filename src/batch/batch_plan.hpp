@@ -1,0 +1,73 @@
+#pragma once
+// The run list of a batch: plain scene files, and sweeps over scene keys.
+//
+// A sweep file (TOML):
+//   base = "../scenes/fig5_1b.toml"      # the scene swept, relative to the sweep file
+//   [axes]                               # one entry per scene key, as a dotted path
+//   "start.heading_deg" = [0.0, 45.0, 90.0]
+//   "controller.stiffness_N_per_m" = { from = 0.5, to = 1.5, count = 3 }
+//   "repulsion.damping" = { from = 0.5, to = 2.0, step = 0.5 }
+//   "obstacles[0].radius_m" = [1.0, 1.5]  # an element of an array of tables
+//   [random_obstacles]                   # optional: circles added to the base's obstacles
+//   count = 6
+//   radius_m = [0.3, 0.8]
+//   keep_out_m = 1.0                     # around start and goal (default 1 m)
+//   area = { x = [1.0, 10.0], y = [1.0, 10.0] }  # default: the box spanned by start and goal
+//   seeds = [1, 2, 3]                    # an axis "random_obstacles.seed"; or fields = N (seeds
+//                                        # seed, seed + 1, ...), or seed = S (one field)
+// Axis keys may also address the random field ("random_obstacles.count").
+// The run list is the cartesian product of the axes; axes are taken in the
+// order of their keys (alphabetical, as TOML tables are unordered), the last
+// one varying fastest; "random_obstacles.seed" sorts among them.
+//
+// Overrides are applied to the base scene's parsed TOML table, and the result
+// goes through the scene loader, so a swept value is checked, and its error
+// worded, exactly as if it had been written in the scene file. A run whose
+// resolved scene is invalid stays in the list with its error.
+//
+// Run ids: zero-padded index "-" 8 hex digits of a 64-bit FNV-1a hash of the
+// resolved scene's physics (its TOML without name, description and source),
+// e.g. "0007-3fa2c91b". The index makes ids sort in run order; the hash makes
+// an id name what was run.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scene/input_error.hpp"
+#include "scene/scene.hpp"
+
+namespace trike::batch {
+
+struct BatchRun {
+  std::size_t index = 0;
+  std::string id;
+  std::string scene_label;           // the base scene's name
+  std::vector<std::string> values;   // per BatchPlan::axis_columns; "" where this run does not sweep that key
+  std::optional<Scene> scene;        // resolved scene; nullopt when it did not resolve
+  std::string scene_toml;            // written as runs/<id>/scene.toml (the resolved scene, or the text that failed)
+  std::string error;                 // why the scene did not resolve (names runs/<id>/scene.toml)
+};
+
+struct BatchPlan {
+  std::vector<std::string> axis_columns;  // union of the sweeps' axis keys, in order of first appearance
+  std::vector<BatchRun> runs;             // index order
+};
+
+// One run per scene file (in order), then each sweep's runs (in order).
+// Throws InputError for unreadable or invalid scene files, sweep files and
+// base scenes (file, line and key named); not for invalid swept values.
+BatchPlan plan_batch(const std::vector<std::string>& scene_paths, const std::vector<std::string>& sweep_paths);
+
+// 64-bit FNV-1a of `text`, as 16 lowercase hex digits.
+std::string fnv1a_hex(const std::string& text);
+
+// A sweep file's axes: key -> values as they appear in results.csv, in run
+// order of that axis. Exposed for tests.
+struct SweepAxisPreview {
+  std::string key;
+  std::vector<std::string> values;
+};
+std::vector<SweepAxisPreview> sweep_axes(const std::string& sweep_path);
+
+}  // namespace trike::batch
