@@ -124,7 +124,9 @@ PlanarState BulletPlant::state() const {
   s.heading_rad = heading_unwrapped_rad_;
   // Yaw rate about the world vertical (the planar model's theta-dot).
   s.yaw_rate_radps = tricycle_->angular_velocity_radps().z();
-  s.steer_rad = tricycle_->joint_angle_rad(tricycle_link::fork);
+  // The fork joint turns freely (no limit) and may wind past +-pi; delta is
+  // reported in (-pi, pi] like the commands.
+  s.steer_rad = wrap_pi(tricycle_->joint_angle_rad(tricycle_link::fork));
   s.steer_rate_radps = tricycle_->joint_rate_radps(tricycle_link::fork);
   for (int w = 0; w < 3; ++w)
     s.wheel_rate_radps[static_cast<size_t>(w)] = tricycle_->joint_rate_radps(tricycle_link::front_wheel + w);
@@ -137,7 +139,10 @@ void BulletPlant::physics_step(const Actuation& actuation, double steer_target_r
   if (steering_motor_) {
     steering_motor_->setPositionTarget(steer_target_rad, 1.0);
   } else {
-    const double tau_s = servo_.torque_Nm(actuation.steer_cmd_rad, mb.getJointPos(tricycle_link::fork),
+    // The error is taken the short way round: delta_r and delta + 2 pi are
+    // the same wheel direction (Block A's atan2 jumps at +-pi).
+    const double delta = mb.getJointPos(tricycle_link::fork);
+    const double tau_s = servo_.torque_Nm(delta + wrap_pi(actuation.steer_cmd_rad - delta), delta,
                                           mb.getJointVel(tricycle_link::fork), params_.J_w1());
     mb.addJointTorque(tricycle_link::fork, tau_s);
   }
@@ -177,7 +182,10 @@ StepReport BulletPlant::advance(const ControlOutput& control, double dt_s) {
 
   std::array<Eigen::Vector3d, 3> force_sum_N{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
                                              Eigen::Vector3d::Zero()};
-  const double ramp_from_rad = previous_steer_cmd_rad_, ramp_to_rad = control.actuation.steer_cmd_rad;
+  // The ramp runs the short way round to the command (Block A's atan2 jumps
+  // by 2 pi when the command crosses +-pi; the wheel direction does not).
+  const double ramp_from_rad = previous_steer_cmd_rad_;
+  const double ramp_to_rad = ramp_from_rad + wrap_pi(control.actuation.steer_cmd_rad - ramp_from_rad);
   for (int k = 0; k < steps; ++k) {
     physics_step(control.actuation, ramp_from_rad + (ramp_to_rad - ramp_from_rad) * (k + 1) / steps);
     const auto contacts = tricycle_->ground_contacts();

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "bullet_world/bullet_plant.hpp"
@@ -130,6 +131,26 @@ TEST(BulletPlant, RealisticServoSettlesOnTheCommand) {
   // e^{-13} of the step; the rolling wheel's gyroscopic and ground torques
   // are the only disturbances (no torsional friction on a sphere).
   EXPECT_NEAR(plant.state().steer_rad, 0.1, 1e-3);
+}
+
+// Block A's atan2 puts delta_r in (-pi, pi]: a command crossing -pi -> +pi
+// is a small turn of the wheel, not a 2 pi swing.
+TEST(BulletPlant, SteeringCommandAcrossPiTurnsTheShortWay) {
+  for (SteeringMode mode : {SteeringMode::Ideal, SteeringMode::Realistic}) {
+    BulletPlant plant(open_ground_scene(mode));
+    run(plant, actuation(0.0, -3.1), 3.0);  // wheel turned round, at rest
+    ASSERT_NEAR(plant.state().steer_rad, -3.1, 1e-3);
+    double max_rate_radps = 0.0;
+    for (int k = 0; k < 300; ++k) {
+      plant.advance(actuation(0.0, 3.1), 0.01);
+      max_rate_radps = std::max(max_rate_radps, std::abs(plant.state().steer_rate_radps));
+    }
+    // 2 pi - 6.2 = 0.083 rad the short way; the long way would be 6.2 rad.
+    EXPECT_NEAR(plant.state().steer_rad, 3.1, 1e-3);
+    // The ideal ramp turns 0.083 rad in one 10 ms period: 8.3 rad/s; a 2 pi
+    // swing would need 620 rad/s.
+    EXPECT_LT(max_rate_radps, 10.0);
+  }
 }
 
 TEST(BulletPlant, RejectsAnUnstableServoStep) {
