@@ -27,3 +27,4 @@ trike_add_test(reference_dynamics_test SOURCES reference_dynamics_test.cpp LIBS 
 trike_add_test(exact_plant_test SOURCES exact_plant_test.cpp LIBS trike_controller)
 trike_add_test(bullet_block_b_test SOURCES bullet_block_b_test.cpp LIBS trike_bullet)
 trike_add_test(bullet_replay_test SOURCES bullet_replay_test.cpp LIBS trike_runner trike_scene)
+trike_add_test(render_test SOURCES render_test.cpp LIBS trike_render nlohmann_json::nlohmann_json)

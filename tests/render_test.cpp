@@ -1,0 +1,322 @@
+// The offscreen renderer, end to end on the real llvmpipe: synthetic run
+// directories in the runner's format are drawn, and pixels, frame counts and
+// sizes are checked against what the scene's geometry implies.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <unistd.h>
+
+#include "render/renderer.hpp"
+#include "render/style.hpp"
+#include "render/video_writer.hpp"
+#include "render_fixture.hpp"
+#include "scene/input_error.hpp"
+
+namespace {
+namespace fs = std::filesystem;
+using namespace trike;
+using namespace trike::render;
+using namespace trike::render_fixture;
+
+class TempDir {
+ public:
+  TempDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    std::string name = info->name();  // "Test/param" for parameterised tests
+    std::replace(name.begin(), name.end(), '/', '_');
+    path_ = fs::temp_directory_path() / ("trike_render_test_" + std::to_string(::getpid()) + "_" + name);
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+// One obstacle off a straight 8 s drive along Q = 1 m.
+SyntheticScene straight_scene() {
+  SyntheticScene s;
+  s.name = "pixel test";
+  s.start_x_m = 1, s.start_y_m = 1, s.goal_x_m = 9, s.goal_y_m = 1;
+  s.obstacles = {{5.0, 4.0, 1.0}};
+  s.influence_radius_m = 0.8;
+  return s;
+}
+
+Rgb to_rgb(const Color& c) {
+  auto b = [](float f) { return static_cast<std::uint8_t>(f * 255.0f + 0.5f); };
+  return {b(c.r), b(c.g), b(c.b)};
+}
+
+int channel_distance(Rgb a, Rgb b) {
+  return std::max({std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b)});
+}
+
+// Pixel (x, y) rounded to the nearest pixel whose centre is closest.
+Rgb pixel(const Image& image, P2 p) { return image.at(static_cast<int>(p.x), static_cast<int>(p.y)); }
+
+// A line a pixel or two wide drawn with 4x multisampling covers whole pixels
+// only near its centre line: look for the colour within +-2 px across it.
+bool colour_near(const Image& image, P2 p, Rgb want, bool vertical_search) {
+  for (int d = -2; d <= 2; ++d) {
+    const int x = static_cast<int>(p.x) + (vertical_search ? 0 : d);
+    const int y = static_cast<int>(p.y) + (vertical_search ? d : 0);
+    // 12/255: the resolve of fully covered pixels is exact up to rounding;
+    // partially covered neighbours are far from the colour.
+    if (channel_distance(image.at(x, y), want) <= 12) return true;
+  }
+  return false;
+}
+
+std::vector<GlBackend> backends_under_test() { return {GlBackend::OSMesa, GlBackend::Egl}; }
+
+class TopViewPixels : public ::testing::TestWithParam<GlBackend> {};
+
+TEST_P(TopViewPixels, ObstacleBackgroundPathAndLegendWhereTheGeometrySaysTheyAre) {
+  const GlBackend backend = GetParam();
+  const auto built = available_backends();
+  if (std::find(built.begin(), built.end(), backend) == built.end())
+    GTEST_SKIP() << backend_name(backend) << " backend not built (EGL headers were not found at configure time)";
+  TempDir tmp;
+  write_synthetic_run(tmp.path() / "run", straight_scene(), "thesis", 8.0, 0.01, straight_line(1.0, 9.0, 1.0, 8.0));
+  RenderOptions options;
+  options.width = 480, options.height = 320, options.backend = backend;
+  std::unique_ptr<Renderer> renderer;
+  try {
+    renderer = std::make_unique<Renderer>(load_runs(tmp.path() / "run"), options);
+  } catch (const RenderError& e) {
+    if (backend == GlBackend::Egl) GTEST_SKIP() << "EGL context unavailable on this machine: " << e.what();
+    throw;
+  }
+  const Image& image = renderer->frame(8.0);
+  ASSERT_EQ(image.width, 480);
+  ASSERT_EQ(image.height, 320);
+  const TopLayout& L = *renderer->top_layout();
+
+  // Obstacle fill at its centre, and across its radius (2 px inside the rim
+  // line) to the left and right: the plot is metric in both directions.
+  const P2 centre = L.to_px({5.0, 4.0});
+  const float r_px = static_cast<float>(1.0 * L.px_per_m);
+  const Rgb obstacle = to_rgb(style::kObstacle);
+  EXPECT_EQ(pixel(image, centre), obstacle);
+  EXPECT_LE(channel_distance(pixel(image, {centre.x - r_px + 3, centre.y}), obstacle), 1);
+  EXPECT_LE(channel_distance(pixel(image, {centre.x, centre.y + r_px - 3}), obstacle), 1);
+  // Beyond the influence radius (1 + 0.8 m) the obstacle colour is gone.
+  const float beyond = static_cast<float>(2.0 * L.px_per_m);
+  EXPECT_GT(channel_distance(pixel(image, {centre.x + beyond, centre.y}), obstacle), 40);
+
+  // Paper between grid lines, away from the path, the obstacle and the legend.
+  const double step = L.tick_step_m;
+  const Vec2 empty_world((std::floor(7.6 / step) + 0.5) * step, (std::floor(3.0 / step) + 0.5) * step);
+  const P2 empty = L.to_px(empty_world);
+  ASSERT_GT((empty_world - Vec2(5.0, 4.0)).norm(), 1.8 + 0.1) << "probe must lie outside the influence zone";
+  ASSERT_GT(std::abs(empty_world.y() - 1.0), 0.5) << "probe must lie off the path and footprints";
+  ASSERT_FALSE(empty.x >= L.legend_x0 && empty.x <= L.legend_x1 && empty.y >= L.legend_y0 && empty.y <= L.legend_y1);
+  EXPECT_EQ(pixel(image, empty), to_rgb(style::kPaper));
+
+  // The straight path along Q = 1 m, at T = 3.5 m.
+  const Rgb thesis = to_rgb(style::plant_color("thesis", 0));
+  EXPECT_TRUE(colour_near(image, L.to_px({3.5, 1.0}), thesis, true));
+  // No path colour half a metre off it.
+  EXPECT_FALSE(colour_near(image, L.to_px({3.5, 1.5}), thesis, true));
+
+  // The legend: a box inside the plot with the plant's line swatch.
+  ASSERT_EQ(L.legend_swatch.size(), 1u);
+  EXPECT_GE(L.legend_x0, L.plot_x0);
+  EXPECT_LE(L.legend_x1, L.plot_x1);
+  EXPECT_TRUE(colour_near(image, L.legend_swatch[0], thesis, true));
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, TopViewPixels, ::testing::ValuesIn(backends_under_test()),
+                         [](const auto& info) { return std::string(backend_name(info.param)); });
+
+// Robot pixels: the plant's colour (thesis blue, lit), unlike ground, sky and grid.
+bool is_robot_blue(Rgb c) { return c.b > 1.6 * c.r + 30 && c.b > c.g + 20; }
+
+void expect_robot_centred(const Image& image) {
+  int x0 = image.width, x1 = -1, y0 = image.height, y1 = -1, count = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x)
+      if (is_robot_blue(image.at(x, y))) {
+        x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y), ++count;
+      }
+  ASSERT_GT(count, 100) << "the robot's body should cover a visible area";
+  const int cx = image.width / 2, cy = image.height / 2;
+  EXPECT_LE(x0, cx);
+  EXPECT_GE(x1, cx);
+  EXPECT_LE(y0, cy);
+  EXPECT_GE(y1, cy);
+  // Whole robot in view, not clipped by an edge.
+  EXPECT_GT(x0, 0);
+  EXPECT_LT(x1, image.width - 1);
+  EXPECT_GT(y0, 0);
+  EXPECT_LT(y1, image.height - 1);
+  // The centre itself is robot (body, spine or wheel), not ground or sky.
+  const Rgb c = image.at(cx, cy);
+  EXPECT_GT(channel_distance(c, Rgb{0xF3, 0xF2, 0xEC}), 30);
+  EXPECT_GT(channel_distance(c, Rgb{0xDE, 0xE5, 0xED}), 30);
+}
+
+TEST(ChaseView, RobotAtAKnownPoseIsInTheImageCentre) {
+  TempDir tmp;
+  SyntheticScene scene = straight_scene();
+  // Two poses: heading +T at (1, 1), and heading +Q at (8, 5) on a circle.
+  write_synthetic_run(tmp.path() / "line", scene, "thesis", 8.0, 0.01, straight_line(1.0, 9.0, 1.0, 8.0));
+  write_synthetic_run(tmp.path() / "circle", scene, "thesis", 20.0, 0.01, circle_lap(5.0, 5.0, 3.0, 20.0));
+  RenderOptions options;
+  options.view = ViewKind::Chase;
+  options.width = 320, options.height = 240;
+  for (const char* run : {"line", "circle"}) {
+    SCOPED_TRACE(run);
+    Renderer renderer(load_runs(tmp.path() / run), options);
+    // At t = 0 no trail has been drawn yet, so every blue pixel is the robot.
+    expect_robot_centred(renderer.frame(0.0));
+  }
+}
+
+bool have_tool(const char* name) {
+  const std::string cmd = std::string("command -v ") + name + " >/dev/null 2>&1";
+  return std::system(cmd.c_str()) == 0;
+}
+
+struct Probe {
+  int width = 0, height = 0, frames = 0;
+};
+
+Probe ffprobe(const fs::path& file) {
+  const std::string cmd = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                          "stream=width,height,nb_read_frames -of csv=p=0 '" + file.string() + "'";
+  Probe p;
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  if (!pipe) return p;
+  if (std::fscanf(pipe, "%d,%d,%d", &p.width, &p.height, &p.frames) != 3) p = {};
+  ::pclose(pipe);
+  return p;
+}
+
+class VideoOutput : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(VideoOutput, HasTheExpectedFrameCountAndSize) {
+  if (!find_ffmpeg() || !have_tool("ffprobe")) GTEST_SKIP() << "ffmpeg/ffprobe not installed (Debian: ffmpeg)";
+  TempDir tmp;
+  write_synthetic_run(tmp.path() / "run", straight_scene(), "thesis", 2.0, 0.01, straight_line(1.0, 3.0, 1.0, 2.0));
+  RenderOptions options;
+  options.width = 160, options.height = 120, options.fps = 10;
+  const fs::path out = tmp.path() / (std::string("run.") + GetParam());
+  // 2 s at 10 fps, both ends included: 21 frames.
+  EXPECT_EQ(render_to(load_runs(tmp.path() / "run"), out, options), 21);
+  const Probe p = ffprobe(out);
+  EXPECT_EQ(p.width, 160);
+  EXPECT_EQ(p.height, 120);
+  EXPECT_EQ(p.frames, 21);
+  // No partial or log files left beside it.
+  EXPECT_EQ(std::distance(fs::directory_iterator(tmp.path()), fs::directory_iterator()), 2);
+}
+
+INSTANTIATE_TEST_SUITE_P(Formats, VideoOutput, ::testing::Values("mp4", "gif"));
+
+TEST(PngFrames, OneNumberedPngPerFrame) {
+  TempDir tmp;
+  write_synthetic_run(tmp.path() / "run", straight_scene(), "thesis", 1.0, 0.01, straight_line(1.0, 2.0, 1.0, 1.0));
+  RenderOptions options;
+  options.width = 128, options.height = 96, options.fps = 5;
+  const fs::path dir = tmp.path() / "frames/";
+  EXPECT_EQ(render_to(load_runs(tmp.path() / "run"), dir, options), 6);
+  for (int k = 0; k < 6; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%05d.png", k);
+    EXPECT_TRUE(fs::exists(dir / name)) << name;
+  }
+  EXPECT_FALSE(fs::exists(dir / "frame_00006.png"));
+}
+
+TEST(RenderOptions, BadOptionsAreInputErrorsAndWriteNothing) {
+  TempDir tmp;
+  write_synthetic_run(tmp.path() / "run", straight_scene(), "thesis", 1.0, 0.01, straight_line(1.0, 2.0, 1.0, 1.0));
+  const auto runs = load_runs(tmp.path() / "run");
+  auto expect_rejected = [&](const RenderOptions& o, const fs::path& out, const std::string& needle) {
+    try {
+      render_to(runs, out, o);
+      ADD_FAILURE() << "expected an InputError mentioning " << needle;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(fs::exists(out)) << out;
+  };
+  RenderOptions odd;
+  odd.width = 321, odd.height = 240;
+  expect_rejected(odd, tmp.path() / "odd.png", "even");
+  RenderOptions huge;
+  huge.width = 8192, huge.height = 4320;
+  expect_rejected(huge, tmp.path() / "huge.mp4", "--size");
+  expect_rejected(RenderOptions{}, tmp.path() / "movie.avi", "--out");
+  expect_rejected(RenderOptions{}, tmp.path() / "no_such_dir" / "a.png", "does not exist");
+  EXPECT_THROW(parse_view("side"), InputError);
+  EXPECT_THROW(parse_size("640x"), InputError);
+  EXPECT_THROW(parse_size("640 x 480"), InputError);
+  EXPECT_EQ(parse_size("640x480"), std::make_pair(640, 480));
+  EXPECT_THROW(parse_backend("vulkan"), InputError);
+}
+
+TEST(TrajectoryTable, EmptyFieldsAreMissingAndBadNumbersNameTheLine) {
+  TempDir tmp;
+  const fs::path csv = tmp.path() / "trajectory.csv";
+  std::ofstream(csv) << "t_s,x_m,sensed_x_m\n0,1.5,\n0.01,1.6,2.25\n";
+  const TrajectoryTable t = TrajectoryTable::read_csv(csv);
+  ASSERT_EQ(t.rows(), 2u);
+  EXPECT_DOUBLE_EQ(t.column("x_m")[1], 1.6);
+  EXPECT_TRUE(std::isnan(t.column("sensed_x_m")[0]));
+  EXPECT_DOUBLE_EQ(t.column("sensed_x_m")[1], 2.25);
+  EXPECT_THROW(t.column("y_m"), InputError);
+  std::ofstream(csv) << "t_s,x_m\n0,1\n0.01,abc\n";
+  try {
+    TrajectoryTable::read_csv(csv);
+    ADD_FAILURE() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(":3:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("x_m"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RunTrack, WheelAnglesIntegrateTheRecordedRatesWhenNoAnglesAreRecorded) {
+  TempDir tmp;
+  // 1 m at 0.5 m/s: the rear wheels (r = 0.1 m) turn 10 rad, the front (0.07 m) 1/0.07 rad.
+  write_synthetic_run(tmp.path() / "run", straight_scene(), "thesis", 2.0, 0.01, straight_line(1.0, 2.0, 1.0, 2.0));
+  const RunTrack r = load_run(tmp.path() / "run");
+  // Constant rates: the trapezoidal rule is exact up to the CSV's 10 digits.
+  EXPECT_NEAR(r.wheel_angle_rad.back()[1], 10.0, 1e-6);
+  EXPECT_NEAR(r.wheel_angle_rad.back()[0], 1.0 / 0.07, 1e-6);
+}
+
+TEST(CompareFigures, WritesComparePngForEveryPlant) {
+  TempDir tmp;
+  const SyntheticScene scene = straight_scene();
+  write_synthetic_run(tmp.path() / "thesis", scene, "thesis", 4.0, 0.01, straight_line(1.0, 5.0, 1.0, 4.0));
+  write_synthetic_run(tmp.path() / "exact", scene, "exact", 4.0, 0.01, straight_line(1.0, 5.0, 2.0, 4.0));
+  RenderOptions options;
+  options.width = 320, options.height = 240;
+  const CompareFigures out = write_compare_figures(tmp.path(), std::nullopt, options);
+  EXPECT_EQ(out.figure, tmp.path() / "compare.png");
+  EXPECT_TRUE(fs::exists(out.figure));
+  EXPECT_FALSE(out.video.has_value());
+  // Both plants in the overlay, thesis first.
+  const auto runs = load_runs(tmp.path());
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_EQ(runs[0].plant, "thesis");
+  EXPECT_EQ(runs[1].plant, "exact");
+}
+
+}  // namespace
