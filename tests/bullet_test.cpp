@@ -99,8 +99,11 @@ TEST(BulletPlant, StraightRunSpeedMatchesTheEffectiveMass) {
 // Steady turn at constant delta: with rolling without slip the rear axle's
 // midpoint moves on a circle of radius b / tan(delta) (the rear wheels
 // cannot slide sideways, the front wheel rolls at delta).
-TEST(BulletPlant, SteadyTurnRadiusAboutTheRearAxle) {
-  const Scene scene = open_ground_scene(SteeringMode::Ideal);
+class BulletWheelShape : public ::testing::TestWithParam<WheelShape> {};
+
+TEST_P(BulletWheelShape, SteadyTurnRadiusAboutTheRearAxle) {
+  Scene scene = open_ground_scene(SteeringMode::Ideal);
+  scene.bullet.wheel_shape = GetParam();
   BulletPlant plant(scene);
   const TricycleParams& p = scene.robot;
   const double delta = 0.2;
@@ -108,7 +111,6 @@ TEST(BulletPlant, SteadyTurnRadiusAboutTheRearAxle) {
   run(plant, actuation(0.3, delta), 2.0);     // spin up
   const StepReport r = run(plant, actuation(0.0, delta), 3.0);  // coast: steady turn
   const PlanarState s = plant.state();
-  const Vec2 x_body = body_to_world(s.heading_rad).col(0);
   const Vec2 y_body = body_to_world(s.heading_rad).col(1);
   // Rear axle midpoint velocity, v_cm + theta-dot k x (-c x_body).
   const Vec2 v_axle = s.velocity_mps - s.yaw_rate_radps * p.rear_axle_to_cm_m * y_body;
@@ -117,10 +119,11 @@ TEST(BulletPlant, SteadyTurnRadiusAboutTheRearAxle) {
   const double expected = p.wheelbase_m / std::tan(delta);
   EXPECT_NEAR(radius, expected, 0.01 * expected);  // the 1%
   EXPECT_NEAR(v_axle.dot(y_body), 0.0, 1e-3);       // the axle does not slide sideways
-  (void)x_body;
   for (int w = 1; w <= 3; ++w) EXPECT_LT(std::abs(r.extras.at("slip_lat" + std::to_string(w) + "_mps")), 1e-3);
   EXPECT_NEAR(s.steer_rad, delta, 1e-6);  // the implicit motor holds delta
 }
+INSTANTIATE_TEST_SUITE_P(SphereAndCylinder, BulletWheelShape,
+                         ::testing::Values(WheelShape::Sphere, WheelShape::Cylinder));
 
 TEST(BulletPlant, RealisticServoSettlesOnTheCommand) {
   Scene scene = open_ground_scene(SteeringMode::Realistic);
