@@ -78,6 +78,8 @@ class BulletPlant : public Plant {
   TricycleMultiBody& tricycle() { return *tricycle_; }
   const TricycleMultiBody& tricycle() const { return *tricycle_; }
   double time_s() const { return time_s_; }
+  // The ideal servo's joint motor (nullptr with the realistic servo).
+  btMultiBodyJointMotor* steering_motor() { return steering_motor_.get(); }
 
   // One physics step under the given actuation, the ideal servo holding
   // the fork at steer_target_rad (what advance() repeats).

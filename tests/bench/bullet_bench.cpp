@@ -3,15 +3,16 @@
 // plant's contact readout every physics step), and the cost per ray of the
 // ring's exact caster and of Bullet's filtered rayTest.
 //
-// Scene: four obstacles round a circular drive; the tricycle turns at
-// delta = 0.2 rad (bare) or drives to a goal under the controller (closed
-// loop), restarted every 20 s of simulated time outside the timing.
+// Scene: four obstacles near the way to the goal; the tricycle drives there
+// under the controller (closed loop) or replays the closed loop's recorded
+// commands (bare), restarted every 20 s of simulated time outside the timing.
 
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <memory>
 #include <numbers>
+#include <vector>
 
 #include "bullet_world/bullet_plant.hpp"
 #include "bullet_world/range_ring.hpp"
@@ -30,7 +31,7 @@ Scene bench_scene() {
   s.goal_position_m = Vec2(8.0, 6.0);
   s.attraction.stiffness_N_per_m = 1.5;
   s.attraction.damping_Ns_per_m = 2.0 * std::sqrt(1.5 * 20.0);
-  s.steering.mode = SteeringMode::Realistic;
+  s.steering.mode = SteeringMode::Ideal;  // the motor is part of the bare world too
   s.steering.stiffness_Nm_per_rad = 0.5;
   s.obstacles = {Obstacle{Vec2(4.0, 2.0), 0.5, 0.5}, Obstacle{Vec2(5.0, 6.0), 0.7, 0.5},
                  Obstacle{Vec2(8.0, 2.5), 0.4, 0.5}, Obstacle{Vec2(2.0, 5.0), 0.6, 0.5}};
@@ -50,22 +51,52 @@ ControllerParams controller_params(const Scene& s) {
   return p;
 }
 
-// Bare stepSimulation of the same world: one physics step, nothing else.
+// The closed loop's commands over one run, recorded once (outside timing) so
+// that the bare benchmark drives the identical motion.
+const std::vector<Actuation>& recorded_commands() {
+  static const std::vector<Actuation> commands = [] {
+    const Scene scene = bench_scene();
+    BulletPlant plant(scene);
+    auto ring = make_raycast_sensor(scene);
+    ThesisController controller(scene.robot, controller_params(scene));
+    std::vector<Actuation> out;
+    for (int k = 0; k < kPeriodsPerRun; ++k) {
+      const PlanarState s = plant.state();
+      const ControlOutput c = controller.update(s, ring->sense(s));
+      plant.advance(c, kControlPeriod_s);
+      out.push_back(c.actuation);
+    }
+    return out;
+  }();
+  return commands;
+}
+
+// Bare stepping of the same world along the same motion: per physics step
+// only what any driver must do (the drive torque, the servo motor's ramped
+// target) and stepSimulation; no state readout, no contact readout, no
+// sensing, no controller.
 void BM_BulletBareStep(benchmark::State& state) {
   const Scene scene = bench_scene();
+  const std::vector<Actuation>& commands = recorded_commands();
+  const int substeps = static_cast<int>(std::lround(kControlPeriod_s / scene.bullet.physics_step_s));
   std::unique_ptr<BulletPlant> plant;
-  int steps = 0;
+  long long step = 0;
+  const long long steps_per_run = static_cast<long long>(commands.size()) * substeps;
   for (auto _ : state) {
-    if (steps % (kPeriodsPerRun * 10) == 0) {
+    const long long in_run = step % steps_per_run;
+    if (in_run == 0) {
       state.PauseTiming();
       plant = std::make_unique<BulletPlant>(scene);
-      ControlOutput spin_up;
-      spin_up.actuation = {0.3, 0.2};
-      for (int k = 0; k < 100; ++k) plant->advance(spin_up, kControlPeriod_s);  // rolling, steered
       state.ResumeTiming();
     }
+    const size_t period = static_cast<size_t>(in_run / substeps);
+    const int sub = static_cast<int>(in_run % substeps);
+    const double from = period == 0 ? 0.0 : commands[period - 1].steer_cmd_rad;
+    const double to = from + std::remainder(commands[period].steer_cmd_rad - from, 2.0 * std::numbers::pi);
+    plant->steering_motor()->setPositionTarget(from + (to - from) * (sub + 1) / substeps, 1.0);
+    plant->tricycle().body().addJointTorque(tricycle_link::front_wheel, commands[period].drive_torque_Nm);
     plant->world().step();
-    ++steps;
+    ++step;
   }
   state.counters["us_per_physics_step"] =
       benchmark::Counter(static_cast<double>(state.iterations()) * 1e-6, benchmark::Counter::kIsRate |
