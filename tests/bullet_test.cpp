@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "bullet_world/bullet_plant.hpp"
+#include "model/numerical_fault.hpp"
 #include "scene/input_error.hpp"
 
 namespace trike {
@@ -160,6 +161,17 @@ TEST(BulletPlant, RejectsAnUnstableServoStep) {
   Scene scene = open_ground_scene(SteeringMode::Realistic);
   scene.steering.stiffness_Nm_per_rad = 1e4;  // fast pole ~ 1.5e4 1/s
   EXPECT_THROW(BulletPlant plant(scene), InputError);
+}
+
+TEST(BulletPlant, NonFiniteInputEndsInANumericalFault) {
+  BulletPlant plant(open_ground_scene(SteeringMode::Ideal));
+  run(plant, actuation(0.1, 0.0), 0.1);
+  try {
+    plant.advance(actuation(std::nan(""), 0.0), 0.01);
+    FAIL() << "a NaN drive torque went unnoticed";
+  } catch (const NumericalFault& e) {
+    EXPECT_NE(std::string(e.what()).find("non-finite"), std::string::npos) << e.what();
+  }
 }
 
 TEST(BulletPlant, SettingsAreReported) {
