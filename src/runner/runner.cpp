@@ -57,7 +57,7 @@ struct PeriodCommand {
 
 template <class CommandSource>
 RunResult run_loop(const Scene& scene, Plant& plant, ObstacleSensor& sensor, CommandSource&& command,
-                   double end_time_s, const RunOptions& options) {
+                   double end_time_s, const std::string& end_reason, const RunOptions& options) {
   RunResult result;
   RunSummary& summary = result.summary;
   summary.plant = plant.name();
@@ -122,7 +122,9 @@ RunResult run_loop(const Scene& scene, Plant& plant, ObstacleSensor& sensor, Com
     if (row.clearance_m && *row.clearance_m <= 0.0) {
       std::size_t which = 0;
       for (std::size_t i = 0; i < scene.obstacles.size(); ++i)
-        if (footprint_clearance_m(footprint, state.position_m, state.heading_rad, scene.obstacles[i]) <= 0.0) which = i;
+        if (footprint_clearance_m(footprint, state.position_m, state.heading_rad, scene.obstacles[i]) <=
+            footprint_clearance_m(footprint, state.position_m, state.heading_rad, scene.obstacles[which]))
+          which = i;
       end(Outcome::Collided, "the body footprint touched obstacles[" + std::to_string(which) + "] at t = " + num(t) +
                                  " s");
     } else if (distance_to_goal_m <= scene.goal_tolerance_m) {
@@ -133,7 +135,8 @@ RunResult run_loop(const Scene& scene, Plant& plant, ObstacleSensor& sensor, Com
                                 " m) has decreased by no more than " + num(options.trapped.progress_m) +
                                 " m over the last " + num(options.trapped.window_s) + " s");
     } else if (k >= last_period) {
-      end(Outcome::Timeout, "not at the goal at t = " + num(t) + " s (distance " + num(distance_to_goal_m) + " m)");
+      end(Outcome::Timeout, "not at the goal at t = " + num(t) + " s (distance " + num(distance_to_goal_m) +
+                                " m); " + end_reason);
     }
     if (ended) {
       result.rows.push_back(std::move(row));
@@ -187,7 +190,7 @@ RunResult run_closed_loop(const Scene& scene, Plant& plant, ObstacleSensor& sens
     c.closed_loop = true;
     return c;
   };
-  return run_loop(scene, plant, sensor, command, scene.duration_s, options);
+  return run_loop(scene, plant, sensor, command, scene.duration_s, "the scene's duration_s ends the run", options);
 }
 
 RunResult run_open_loop(const Scene& scene, Plant& plant, ObstacleSensor& sensor, const CommandSchedule& schedule,
@@ -195,9 +198,13 @@ RunResult run_open_loop(const Scene& scene, Plant& plant, ObstacleSensor& sensor
   auto command = [&](double t, const PlanarState&, const std::vector<SensedPoint>&) {
     PeriodCommand c;
     c.output.actuation = schedule.at(t);
+    c.output.open_loop = true;
     return c;
   };
-  return run_loop(scene, plant, sensor, command, std::min(scene.duration_s, schedule.end_time_s()), options);
+  const bool schedule_ends_first = schedule.end_time_s() < scene.duration_s;
+  return run_loop(scene, plant, sensor, command, schedule_ends_first ? schedule.end_time_s() : scene.duration_s,
+                  schedule_ends_first ? "the command schedule ends at its last row" : "the scene's duration_s ends the run",
+                  options);
 }
 
 void write_run_dir(const std::string& dir, const Scene& scene, const RunResult& result,
