@@ -162,6 +162,18 @@ void link_plant_dir(const fs::path& from, const fs::path& to) {
   }
 }
 
+// Rough relative cost of one control period on each plant, used only to
+// start the longest pairs first (so that no worker is left with a long pair
+// while the others idle at the end); results do not depend on it. Measured
+// on the thesis scenes with their recording: thesis loop 5 us, exact plant
+// 11 us, Bullet about 200 us per control period.
+double cost_per_period(const std::string& plant) {
+  if (plant == "thesis") return 1.0;
+  if (plant == "exact") return 2.0;
+  if (plant == "bullet") return 40.0;
+  return 10.0;
+}
+
 }  // namespace
 
 ShardSpec parse_shard(const std::string& text, const std::optional<std::string>& array_task_id) {
@@ -286,6 +298,15 @@ BatchReport run_batch(const BatchPlan& plan, const BatchOptions& options) {
       write_file_atomically((run_dir(options.out_dir, run.id) / "scene.toml").string(), run.scene_toml);
     }
   }
+
+  // Longest first; ties keep plan order.
+  auto estimated_cost = [&](const std::pair<std::size_t, std::size_t>& pair) {
+    const BatchRun& run = plan.runs[pair.first];
+    if (!run.scene) return 0.0;
+    return run.scene->duration_s / run.scene->control_period_s * cost_per_period(options.plants[pair.second]);
+  };
+  std::stable_sort(pending.begin(), pending.end(),
+                   [&](const auto& a, const auto& b) { return estimated_cost(a) > estimated_cost(b); });
 
   std::atomic<std::size_t> next{0};
   std::mutex progress_mutex;
