@@ -1,0 +1,127 @@
+// `trike compare`, run as a user runs it: the run directories and
+// compare.json it writes, its metrics recomputed independently from the
+// trajectories it wrote, and its refusal of bad --plants.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <vector>
+
+namespace trike {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// trajectory.csv as columns by name (empty cells as NaN).
+std::map<std::string, std::vector<double>> read_csv(const fs::path& p) {
+  std::ifstream in(p);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  std::stringstream header(line);
+  for (std::string cell; std::getline(header, cell, ',');) names.push_back(cell);
+  std::map<std::string, std::vector<double>> cols;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::string cell;
+    for (size_t i = 0; i < names.size(); ++i) {
+      if (!std::getline(row, cell, ',')) cell.clear();
+      cols[names[i]].push_back(cell.empty() ? std::nan("") : std::stod(cell));
+    }
+  }
+  return cols;
+}
+
+class Compare : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("trike_compare_test_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    // fig5_1a cut to 10 s, to keep the test short.
+    std::string text = read_text(fs::path(TRIKE_SOURCE_DIR) / "scenes" / "fig5_1a.toml");
+    const std::string from = "duration_s = 200.0";
+    ASSERT_NE(text.find(from), std::string::npos);
+    text.replace(text.find(from), from.size(), "duration_s = 10.0");
+    scene_ = dir_ / "fig5_1a_10s.toml";
+    std::ofstream(scene_) << text;
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  int trike(const std::string& args) {
+    const std::string cmd = "'" + std::string(TRIKE_EXECUTABLE) + "' " + args + " >'" + (dir_ / "stdout.txt").string() +
+                            "' 2>'" + (dir_ / "stderr.txt").string() + "'";
+    const int raw = std::system(cmd.c_str());
+    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  }
+
+  fs::path dir_, scene_;
+};
+
+TEST_F(Compare, MetricsAgreeWithTheTrajectoriesItWrote) {
+  const fs::path out = dir_ / "out";
+  ASSERT_EQ(trike("compare '" + scene_.string() + "' --out '" + out.string() + "' --plants exact,bullet"), 0)
+      << read_text(dir_ / "stderr.txt");
+  for (const char* plant : {"exact", "bullet"})
+    for (const char* file : {"trajectory.csv", "summary.json", "scene.toml"})
+      EXPECT_TRUE(fs::exists(out / plant / file)) << plant << "/" << file;
+  const nlohmann::json j = nlohmann::json::parse(read_text(out / "compare.json"));
+  ASSERT_EQ(j.at("plants"), nlohmann::json({"exact", "bullet"}));
+  ASSERT_EQ(j.at("pairs").size(), 1u);
+  const nlohmann::json& pair = j.at("pairs")[0];
+  EXPECT_EQ(pair.at("plants"), nlohmann::json({"exact", "bullet"}));
+
+  // Recompute the time-aligned position deviation from the two CSVs.
+  const auto exact = read_csv(out / "exact" / "trajectory.csv");
+  const auto bullet = read_csv(out / "bullet" / "trajectory.csv");
+  const size_t n = std::min(exact.at("t_s").size(), bullet.at("t_s").size());
+  ASSERT_GT(n, 900u);
+  double sum_sq = 0.0, max_d = 0.0;
+  for (size_t k = 0; k < n; ++k) {
+    ASSERT_DOUBLE_EQ(exact.at("t_s")[k], bullet.at("t_s")[k]);
+    const double d = std::hypot(exact.at("x_m")[k] - bullet.at("x_m")[k], exact.at("y_m")[k] - bullet.at("y_m")[k]);
+    sum_sq += d * d;
+    max_d = std::max(max_d, d);
+  }
+  ASSERT_GT(max_d, 0.0);  // two plants, two trajectories: not the same numbers twice
+  // The CSV holds the states to 17 significant digits: the two computations
+  // agree to round-off.
+  EXPECT_NEAR(pair.at("position_rms_m").get<double>(), std::sqrt(sum_sq / n), 1e-9);
+  EXPECT_NEAR(pair.at("position_max_m").get<double>(), max_d, 1e-9);
+
+  // Bullet's maximum lateral slip, from the extras columns.
+  double max_slip = 0.0;
+  for (const char* c : {"slip_lat1_mps", "slip_lat2_mps", "slip_lat3_mps"})
+    for (double v : bullet.at(c))
+      if (!std::isnan(v)) max_slip = std::max(max_slip, std::abs(v));
+  EXPECT_NEAR(j.at("bullet").at("max_lateral_slip_mps").get<double>(), max_slip, 1e-12);
+  // Rolling wheels: the slip stays at the contact solver's level.
+  EXPECT_LT(max_slip, 1e-2);
+}
+
+TEST_F(Compare, RejectsUnknownPlantsBeforeWritingAnything) {
+  const fs::path out = dir_ / "out";
+  EXPECT_EQ(trike("compare '" + scene_.string() + "' --out '" + out.string() + "' --plants exact,nosuch"), 2);
+  EXPECT_NE(read_text(dir_ / "stderr.txt").find("nosuch"), std::string::npos);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
+}  // namespace trike
