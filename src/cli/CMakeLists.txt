@@ -7,6 +7,7 @@ add_executable(trike
   replay_command.cpp
   batch_command.cpp
   render_command.cpp
+  compare_command.cpp
 )
 target_include_directories(trike PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(trike PRIVATE trike_runner trike_batch trike_render CLI11::CLI11 nlohmann_json::nlohmann_json trike_warnings)

@@ -6,6 +6,7 @@
 #include <exception>
 #include <iostream>
 
+#include "cli/compare_command.hpp"
 #include "cli/render_command.hpp"
 #include "cli/batch_command.hpp"
 #include "cli/replay_command.hpp"
@@ -23,6 +24,7 @@ int main(int argc, char** argv) {
   add_replay_command(app);
   add_batch_command(app);
   add_render_command(app);
+  add_compare_command(app);
 
   try {
     app.parse(argc, argv);
