@@ -1,6 +1,7 @@
 #include "cli/run_support.hpp"
 
 #include <filesystem>
+#include <iomanip>
 #include <sstream>
 
 #include "scene/input_error.hpp"
@@ -20,8 +21,9 @@ std::string one_line_summary(const Scene& scene, const RunSummary& s, const std:
   std::ostringstream o;
   o.precision(4);
   o << scene.name << " on " << s.plant << ": " << to_string(s.outcome);
-  if (s.reach_time_s) o << " at t = " << std::fixed << *s.reach_time_s << std::defaultfloat << " s";
-  else o << " at t = " << s.simulated_time_s << " s";
+  // Times to the control period's resolution (10 ms in the thesis scenes).
+  const double t = s.reach_time_s ? *s.reach_time_s : s.simulated_time_s;
+  o << " at t = " << std::fixed << std::setprecision(2) << t << std::defaultfloat << std::setprecision(4) << " s";
   o << "; path " << s.path_length_m << " m";
   o << "; final error " << s.final_position_error_m << " m";
   if (s.min_clearance_m) o << "; min clearance " << *s.min_clearance_m << " m";
