@@ -1,5 +1,6 @@
 #include "bullet_world/bullet_plant.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
