@@ -89,7 +89,13 @@ RunResult run_loop(const Scene& scene, Plant& plant, ObstacleSensor& sensor, Com
       break;
     }
 
-    const std::vector<SensedPoint> points = sensor.sense(state);
+    std::vector<SensedPoint> points;
+    try {
+      points = sensor.sense(state);
+    } catch (const NumericalFault& e) {
+      end(Outcome::Diverged, "at t = " + num(t) + " s: sensor: " + e.what());
+      break;
+    }
     PeriodCommand cmd;
     try {
       cmd = command(t, state, points);
