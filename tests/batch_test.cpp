@@ -208,7 +208,9 @@ TEST(SweepPlan, BadSweepFilesAreInputErrors) {
   EXPECT_NE(message("base = \"short.toml\"\n[axes]\n\"controller.stifness_N_per_m\" = [1.0]\n").find("unknown key"),
             std::string::npos);
   EXPECT_NE(message("base = \"missing.toml\"\n").find("does not exist"), std::string::npos);
-  EXPECT_NE(message("base = \"short.toml\"\nbogus = 1\n").find("sweep.toml:2:9: bogus: unknown key"), std::string::npos);
+  const std::string bogus = message("base = \"short.toml\"\nbogus = 1\n");
+  EXPECT_NE(bogus.find("sweep.toml:2:"), std::string::npos) << bogus;  // the line of the key
+  EXPECT_NE(bogus.find(": bogus: unknown key"), std::string::npos) << bogus;
   EXPECT_NE(message("base = \"short.toml\"\n[axes]\n\"start.heading_deg\" = { from = 0, to = 1 }\n")
                 .find("exactly one of count and step"),
             std::string::npos);

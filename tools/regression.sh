@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The regression set: every thesis scene (scenes/fig5_*.toml) on every plant
-# the binary has, plus the small random sweep of tests/regression/, checked
+# the binary has, plus the sweeps of tests/regression/ (8 initial headings of
+# Fig. 5.1b, 4 random obstacle fields around Fig. 5.4b), checked
 # against tests/regression/bounds.toml and the scenes' [expect] blocks.
 # Builds nothing.
 #
@@ -41,9 +42,9 @@ bounds="tests/regression/bounds.toml"
 # repository lies or on the locale.
 cd "$root"
 mapfile -t scenes < <(LC_ALL=C ls scenes/fig5_*.toml)
-args=(batch "${scenes[@]}" --sweep tests/regression/random_sweep.toml --plants all --jobs "$jobs" --out "$out")
+args=(batch "${scenes[@]}" --sweep tests/regression/headings_sweep.toml --sweep tests/regression/random_sweep.toml --plants all --jobs "$jobs" --out "$out")
 
-echo "== regression set: ${#scenes[@]} thesis scenes + random sweep, every plant, --jobs $jobs -> $out"
+echo "== regression set: ${#scenes[@]} thesis scenes + headings and random sweeps, every plant, --jobs $jobs -> $out"
 if [ "$measure" = 1 ]; then
   status=0
   "$trike" "${args[@]}" --write-bounds "$out/bounds.toml" || status=$?
@@ -53,7 +54,8 @@ if [ "$measure" = 1 ]; then
   fi
   {
     echo "# Regression bounds of tools/regression.sh, measured with:"
-    echo "#   trike batch scenes/fig5_*.toml --sweep tests/regression/random_sweep.toml --plants all"
+    echo "#   trike batch scenes/fig5_*.toml --sweep tests/regression/headings_sweep.toml \\"
+    echo "#     --sweep tests/regression/random_sweep.toml --plants all"
     echo "# on $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores, commit $(git rev-parse --short HEAD 2>/dev/null || echo unknown)."
     echo "# Regenerate with: tools/regression.sh BUILD/src/cli/trike --measure"
     cat "$out/bounds.toml"
@@ -67,7 +69,10 @@ status=0
 if [ "$status" = 0 ]; then
   echo "== regression set passed"
 else
+  if [ "$status" = 2 ]; then
+    echo "== regression set not run: bad input (exit 2)" >&2
+    exit 2
+  fi
   echo "== regression set FAILED (exit $status); results in $out/results.csv" >&2
-  [ "$status" = 2 ] && exit 2
   exit 1
 fi

@@ -1,6 +1,7 @@
 #include "batch/bounds.hpp"
 
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <sstream>
 #include <toml++/toml.h>
@@ -76,6 +77,7 @@ std::string bounds_toml(const std::vector<ResultRow>& rows, const std::string& h
 }
 
 std::vector<std::string> check_bounds(const std::string& bounds_path, const std::vector<ResultRow>& rows) {
+  if (!std::ifstream(bounds_path)) throw InputError(bounds_path + ": cannot read the bounds file");
   toml::table root;
   try {
     root = toml::parse_file(bounds_path);

@@ -83,8 +83,9 @@ std::string utc_now() {
 }
 
 int run(const BatchOptionsCli& o) {
+  // A bad bounds file is bad input, found before anything runs.
+  if (!o.bounds.empty()) (void)batch::check_bounds(o.bounds, {});
   batch::BatchReport report;
-  std::vector<std::string> plants;
   if (!o.merge.empty()) {
     if (!o.scenes.empty() || !o.sweeps.empty() || !o.shard.empty() || o.resume)
       throw InputError("--merge joins finished shards: give only --merge DIR... --out DIR (and --bounds)");
@@ -134,8 +135,7 @@ int run(const BatchOptionsCli& o) {
       return kExitRunsFailed;
     }
     write_file_atomically(o.write_bounds,
-                          batch::bounds_toml(report.rows, "Regression bounds for trike batch, measured " + utc_now() +
-                                                              " from " + results.string()));
+                          batch::bounds_toml(report.rows, "Regression bounds for trike batch, measured " + utc_now() + "."));
     std::cout << "bounds: " << report.rows.size() << " rows -> " << o.write_bounds << std::endl;
   }
   return failed == 0 && violations.empty() ? kExitRan : kExitRunsFailed;
