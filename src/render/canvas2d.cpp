@@ -45,8 +45,14 @@ void Canvas2D::line(P2 a, P2 b, float width_px, Color color) { polyline({a, b}, 
 void Canvas2D::polyline(const std::vector<P2>& pts, float width_px, Color color, bool closed) {
   const std::size_t n = pts.size();
   if (n < 2) return;
-  const float h = 0.5f * width_px;
-  // Offset of the outline at vertex i: along the bisector of the adjacent
+  // Anti-aliasing without multisampling: a full-alpha core and a one-pixel
+  // fringe on each side fading to transparent. Lines thinner than a pixel
+  // keep a zero-width core and fade their alpha by their width instead.
+  const float core = std::max(0.5f * width_px - 0.5f, 0.0f);
+  const float fringe = core + 1.0f;
+  const Color solid = width_px < 1.0f ? color.with_alpha(color.a * width_px) : color;
+  const Color clear = solid.with_alpha(0.0f);
+  // Unit offset direction at vertex i: along the bisector of the adjacent
   // segment normals, lengthened by 1/cos(half angle), clamped for sharp turns.
   auto normal = [&](std::size_t i, std::size_t j) {
     float dx = pts[j].x - pts[i].x, dy = pts[j].y - pts[i].y;
@@ -64,20 +70,26 @@ void Canvas2D::polyline(const std::vector<P2>& pts, float width_px, Color color,
     P2 m{n0.x + n1.x, n0.y + n1.y};
     const float ml = std::hypot(m.x, m.y);
     if (ml < 1e-6f) {
-      offset[i] = {n0.x * h, n0.y * h};
+      offset[i] = n0;
       continue;
     }
     m = {m.x / ml, m.y / ml};
     const float cos_half = std::max(m.x * n1.x + m.y * n1.y, 0.25f);
-    offset[i] = {m.x * h / cos_half, m.y * h / cos_half};
+    offset[i] = {m.x / cos_half, m.y / cos_half};
   }
+  auto at = [&](std::size_t i, float d) { return P2{pts[i].x + offset[i].x * d, pts[i].y + offset[i].y * d}; };
   const std::size_t segments = closed ? n : n - 1;
   for (std::size_t s = 0; s < segments; ++s) {
     const std::size_t i = s, j = (s + 1) % n;
-    const P2 a0{pts[i].x + offset[i].x, pts[i].y + offset[i].y}, a1{pts[i].x - offset[i].x, pts[i].y - offset[i].y};
-    const P2 b0{pts[j].x + offset[j].x, pts[j].y + offset[j].y}, b1{pts[j].x - offset[j].x, pts[j].y - offset[j].y};
-    triangle(a0, b0, b1, color);
-    triangle(a0, b1, a1, color);
+    // Core.
+    triangle(at(i, core), at(j, core), at(j, -core), solid);
+    triangle(at(i, core), at(j, -core), at(i, -core), solid);
+    // Fringes, alpha interpolated from the core's edge to zero.
+    for (float side : {1.0f, -1.0f}) {
+      const P2 a0 = at(i, side * core), b0 = at(j, side * core), a1 = at(i, side * fringe), b1 = at(j, side * fringe);
+      push(a0, solid), push(b0, solid), push(b1, clear);
+      push(a0, solid), push(b1, clear), push(a1, clear);
+    }
   }
 }
 
@@ -104,10 +116,17 @@ void Canvas2D::dashed(const std::vector<P2>& pts, float width_px, float dash_px,
 
 void Canvas2D::disc(P2 c, float r, Color color, int segments) {
   if (segments <= 0) segments = circle_segments(r);
+  // Full-alpha core to r - 0.5 px, then a fringe fading out by r + 0.5 px.
+  const float core = std::max(r - 0.5f, 0.0f), outer = r + 0.5f;
+  const Color clear = color.with_alpha(0.0f);
   for (int i = 0; i < segments; ++i) {
     const float a0 = kTwoPi * i / segments, a1 = kTwoPi * (i + 1) / segments;
-    triangle(c, {c.x + r * std::cos(a0), c.y + r * std::sin(a0)}, {c.x + r * std::cos(a1), c.y + r * std::sin(a1)},
-             color);
+    const P2 u0{std::cos(a0), std::sin(a0)}, u1{std::cos(a1), std::sin(a1)};
+    const P2 c0{c.x + core * u0.x, c.y + core * u0.y}, c1{c.x + core * u1.x, c.y + core * u1.y};
+    const P2 o0{c.x + outer * u0.x, c.y + outer * u0.y}, o1{c.x + outer * u1.x, c.y + outer * u1.y};
+    triangle(c, c0, c1, color);
+    push(c0, color), push(c1, color), push(o1, clear);
+    push(c0, color), push(o1, clear), push(o0, clear);
   }
 }
 

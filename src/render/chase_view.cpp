@@ -43,7 +43,8 @@ void main() {
 }
 )";
 
-// Lambert with a sky ambient term, then linear fog into the sky colour.
+// Wrapped Lambert (faces turned from the light stay readable), then linear
+// fog into the sky colour.
 const char* kFragment = R"(#version 330 core
 in vec3 v_normal;
 in vec3 v_world;
@@ -52,12 +53,27 @@ uniform vec4 u_tint;
 uniform vec3 u_eye;
 uniform vec4 u_fog;
 uniform float u_lit;
+uniform float u_grid;
 out vec4 frag;
+// Ground grid, 1 m lines and darker 5 m lines, anti-aliased by the screen-
+// space derivative so that it needs no multisampling and does not shimmer.
+float grid_line(vec2 p, float spacing, float half_width_m) {
+  vec2 d = abs(fract(p / spacing + 0.5) - 0.5) * spacing;
+  vec2 w = fwidth(p);
+  vec2 a = 1.0 - smoothstep(vec2(half_width_m) - w * 0.5, vec2(half_width_m) + w, d);
+  // Fade lines out where they get thinner than a pixel apart.
+  float fade = clamp(1.5 - max(w.x, w.y) / spacing * 6.0, 0.0, 1.0);
+  return max(a.x, a.y) * fade;
+}
 void main() {
   vec4 c = v_color * u_tint;
+  if (u_grid > 0.5) {
+    c.rgb = mix(c.rgb, vec3(0.80, 0.80, 0.77), grid_line(v_world.xy, 1.0, 0.008));
+    c.rgb = mix(c.rgb, vec3(0.66, 0.66, 0.63), grid_line(v_world.xy, 5.0, 0.016));
+  }
   vec3 n = normalize(v_normal);
   vec3 l = normalize(vec3(0.45, 0.25, 0.86));
-  float shade = mix(1.0, 0.58 + 0.42 * max(dot(n, l), 0.0) + 0.06 * n.z, u_lit);
+  float shade = mix(1.0, 0.60 + 0.40 * (0.5 + 0.5 * dot(n, l)) + 0.04 * n.z, u_lit);
   float d = length(v_world - u_eye);
   float f = clamp((d - 14.0) / 36.0, 0.0, 1.0);
   frag = vec4(mix(c.rgb * shade, u_fog.rgb, f), c.a);
@@ -221,6 +237,7 @@ ChaseView::ChaseView(const std::vector<RunTrack>& runs, int width, int height, c
   u_eye_ = program_->uniform("u_eye");
   u_fog_ = program_->uniform("u_fog");
   u_lit_ = program_->uniform("u_lit");
+  u_grid_ = program_->uniform("u_grid");
   auto make = [&] {
     return std::make_unique<VertexBuffer>(
         gl, sizeof(Vertex3D),
@@ -239,7 +256,7 @@ ChaseView::~ChaseView() = default;
 
 void ChaseView::build_meshes() {
   const SceneGeometry& scene = runs_.front().scene;
-  // Ground: a large plane, 1 m grid lines (every 5th darker), influence discs.
+  // Ground: a large plane (the grid is drawn by the shader), influence discs.
   Mesh g;
   Vector3d lo(1e9, 1e9, 0), hi(-1e9, -1e9, 0);
   for (const auto& r : runs_)
@@ -253,16 +270,6 @@ void ChaseView::build_meshes() {
   const float y0 = static_cast<float>(std::floor(lo.y() - margin)), y1 = static_cast<float>(std::ceil(hi.y() + margin));
   const Vector3f up(0, 0, 1);
   g.quad({x0, y0, 0}, {x1, y0, 0}, {x1, y1, 0}, {x0, y1, 0}, up, rgb_hex(0xF3F2EC));
-  for (float x = x0; x <= x1; x += 1.0f) {
-    const bool major = std::fmod(std::abs(x), 5.0f) < 0.5f;
-    const float w = major ? 0.014f : 0.007f;
-    g.quad({x - w, y0, 0}, {x + w, y0, 0}, {x + w, y1, 0}, {x - w, y1, 0}, up, rgb_hex(major ? 0xB5B5B0 : 0xD3D3CD));
-  }
-  for (float y = y0; y <= y1; y += 1.0f) {
-    const bool major = std::fmod(std::abs(y), 5.0f) < 0.5f;
-    const float w = major ? 0.014f : 0.007f;
-    g.quad({x0, y - w, 0}, {x1, y - w, 0}, {x1, y + w, 0}, {x0, y + w, 0}, up, rgb_hex(major ? 0xB5B5B0 : 0xD3D3CD));
-  }
   ground_opaque_ = g.v.size();
   for (const auto& o : scene.obstacles) {
     if (scene.influence_radius_m <= 0) continue;
@@ -445,7 +452,9 @@ void ChaseView::draw(double time_s) {
   gl_.Uniform1f(u_lit_, 0.0f);
   gl_.UniformMatrix4fv(u_model_, 1, GL_FALSE, Matrix4f::Identity().eval().data());
   gl_.Uniform4f(u_tint_, 1, 1, 1, 1);
+  gl_.Uniform1f(u_grid_, 1.0f);
   ground_->draw(0, ground_opaque_);
+  gl_.Uniform1f(u_grid_, 0.0f);
   gl_.Enable(GL_BLEND);
   gl_.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   ground_->draw(ground_opaque_, ground_->size() - ground_opaque_);

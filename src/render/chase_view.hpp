@@ -48,7 +48,7 @@ class ChaseView {
   const FontAtlas& font_;
   const GlApi& gl_;
   std::unique_ptr<ShaderProgram> program_;
-  GLint u_view_proj_ = -1, u_model_ = -1, u_tint_ = -1, u_eye_ = -1, u_fog_ = -1, u_lit_ = -1;
+  GLint u_view_proj_ = -1, u_model_ = -1, u_tint_ = -1, u_eye_ = -1, u_fog_ = -1, u_lit_ = -1, u_grid_ = -1;
   std::unique_ptr<VertexBuffer> ground_, objects_, trails_, rays_;
   Layer2D overlay_static_, overlay_dynamic_;
   Part box_{}, wheel_{}, obstacles_{};

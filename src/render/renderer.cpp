@@ -47,7 +47,7 @@ void validate(const RenderOptions& o) {
   if (o.width % 2 != 0 || o.height % 2 != 0)
     throw InputError("--size " + size + ": width and height must be even (yuv420p video)");
   if (!(o.fps > 0.0) || o.fps > 240.0) throw InputError("--fps: must lie in (0, 240]");
-  if (o.samples < 1 || o.samples > 16) throw InputError("samples: must lie in [1, 16]");
+  if (o.samples < 0 || o.samples > 16) throw InputError("samples: must lie in [0, 16]");
   if (o.time_s && !(*o.time_s >= 0.0)) throw InputError("--time: must be >= 0 s");
 }
 
@@ -84,8 +84,9 @@ Renderer::Renderer(std::vector<RunTrack> runs, const RenderOptions& options)
   impl_->painter = std::make_unique<Painter2D>(gl, *impl_->font);
   GLint max_samples = 1;
   gl.GetIntegerv(GL_MAX_SAMPLES, &max_samples);
+  const int samples = options_.samples > 0 ? options_.samples : 1;
   impl_->target = std::make_unique<RenderTarget>(gl, options_.width, options_.height,
-                                                 std::clamp(options_.samples, 1, std::max(1, max_samples)));
+                                                 std::clamp(samples, 1, std::max(1, max_samples)));
   if (options_.view == ViewKind::Top)
     impl_->top = std::make_unique<TopView>(runs_, options_.width, options_.height, impl_->target->samples(),
                                            *impl_->painter, *impl_->font, gl);
@@ -133,7 +134,10 @@ int render_to(const std::vector<RunTrack>& runs, const fs::path& out, const Rend
   if (!parent.empty() && !fs::is_directory(parent))
     throw InputError("--out " + out.string() + ": directory " + parent.string() + " does not exist");
 
-  Renderer renderer(runs, options);
+  RenderOptions chosen = options;
+  if (kind == OutputKind::Png && chosen.view == ViewKind::Chase && chosen.samples == 0)
+    chosen.samples = kChaseStillSamples;
+  Renderer renderer(runs, chosen);
   if (kind == OutputKind::Png) {
     const double t = options.time_s.value_or(renderer.duration_s());
     write_png(renderer.frame(t), out);

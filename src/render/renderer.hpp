@@ -23,12 +23,19 @@ namespace trike::render {
 
 enum class ViewKind { Top, Chase };
 
+inline constexpr int kChaseStillSamples = 4;
+
 struct RenderOptions {
   ViewKind view = ViewKind::Top;
   int width = 1280, height = 720;  // pixels, both even (yuv420p)
   double fps = 30.0;               // video frames per second of run time
   GlBackend backend = GlBackend::OSMesa;
-  int samples = 4;                 // multisampling; 1 turns it off
+  // Multisampling per pixel; 0 picks the default: 1 for the top view (its
+  // lines and discs carry their own anti-aliased fringes); for the chase view
+  // (whose grid is anti-aliased in its shader) kChaseStillSamples for a single
+  // PNG and 1 for videos and frame sequences, where llvmpipe's multisampling
+  // would cost about three times the frame time.
+  int samples = 0;
   std::optional<double> time_s;    // single PNG: the moment drawn (default: the end of the run)
 };
 

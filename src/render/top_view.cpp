@@ -240,21 +240,23 @@ void TopView::build_timelines() {
   for (std::size_t k = 0; k < runs_.size(); ++k) {
     const RunTrack& r = runs_[k];
     const Color col = plant_color(r.plant, static_cast<int>(k));
-    // Path: points closer than half a pixel add nothing but vertices.
+    // Path: points closer than a pixel add vertices but nothing visible.
     std::vector<P2> pts;
     std::vector<std::size_t> kept_at_row(r.t_s.size());
     for (std::size_t i = 0; i < r.t_s.size(); ++i) {
       const P2 p = L.to_px(r.position_m[i]);
-      if (pts.empty() || std::hypot(p.x - pts.back().x, p.y - pts.back().y) >= 0.5f || i + 1 == r.t_s.size())
+      if (pts.empty() || std::hypot(p.x - pts.back().x, p.y - pts.back().y) >= 1.0f || i + 1 == r.t_s.size())
         pts.push_back(p);
       kept_at_row[i] = pts.size();
     }
     Timeline path;
     path.first = c.vertices().size();
     c.polyline(pts, 2.2f * s, col);
+    // Every segment of a polyline emits the same number of vertices.
+    const std::size_t per_segment = pts.size() > 1 ? (c.vertices().size() - path.first) / (pts.size() - 1) : 0;
     path.count_at_row.resize(r.t_s.size());
     for (std::size_t i = 0; i < r.t_s.size(); ++i)
-      path.count_at_row[i] = static_cast<std::uint32_t>(6 * (kept_at_row[i] > 0 ? kept_at_row[i] - 1 : 0));
+      path.count_at_row[i] = static_cast<std::uint32_t>(per_segment * (kept_at_row[i] > 0 ? kept_at_row[i] - 1 : 0));
     paths_.push_back(std::move(path));
   }
   for (std::size_t k = 0; k < runs_.size(); ++k) {

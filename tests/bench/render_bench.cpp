@@ -6,8 +6,10 @@
 
 #include <benchmark/benchmark.h>
 
-#include <filesystem>
+#include <sys/resource.h>
 #include <unistd.h>
+
+#include <filesystem>
 
 #include "render/renderer.hpp"
 #include "render/video_writer.hpp"
@@ -17,6 +19,19 @@ namespace {
 namespace fs = std::filesystem;
 using namespace trike;
 using namespace trike::render_fixture;
+
+// CPU seconds used so far by this process (all threads: llvmpipe rasterises
+// on its own threads) and by its waited-for children (ffmpeg). On a shared
+// machine wall time depends on the load; CPU time per frame does not.
+double cpu_seconds() {
+  double total = 0;
+  for (int who : {RUSAGE_SELF, RUSAGE_CHILDREN}) {
+    rusage u{};
+    getrusage(who, &u);
+    total += u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+  }
+  return total;
+}
 
 // A 90 s run at the thesis's 10 ms control period: laps around two obstacles.
 const fs::path& recorded_run() {
@@ -48,21 +63,24 @@ void frames(benchmark::State& state, render::ViewKind view, int width, int heigh
     return;
   }
   state.SetLabel(renderer->gl_description());
+  renderer->frame(0.0);  // llvmpipe compiles its shader variants on first use
   int k = 0;
+  const double cpu0 = cpu_seconds();
   for (auto _ : state) {
     const render::Image& image = renderer->frame(renderer->frame_time(k));
     benchmark::DoNotOptimize(image.rgb.data());
     k = (k + 7) % renderer->frame_count();
   }
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["cpu_ms_per_frame"] = 1e3 * (cpu_seconds() - cpu0) / static_cast<double>(state.iterations());
 }
 
 void BM_TopView640x480(benchmark::State& state) { frames(state, render::ViewKind::Top, 640, 480); }
 void BM_ChaseView1280x720(benchmark::State& state) { frames(state, render::ViewKind::Chase, 1280, 720); }
 
-// Args: {MSAA samples, backend (0 osmesa, 1 egl)}.
+// Args: {MSAA samples (1 is the default of videos), backend (0 osmesa, 1 egl)}.
 void backends(benchmark::internal::Benchmark* b) {
-  for (int samples : {4, 1}) {
+  for (int samples : {1, 4}) {
     b->Args({samples, 0});
 #ifdef TRIKE_HAVE_EGL
     b->Args({samples, 1});
@@ -83,8 +101,10 @@ void BM_Mp4Of90sRun(benchmark::State& state) {
   options.view = state.range(0) == 0 ? render::ViewKind::Top : render::ViewKind::Chase;
   const fs::path out = recorded_run() / "bench.mp4";
   int frames = 0;
+  const double cpu0 = cpu_seconds();
   for (auto _ : state) frames = render::render_to(render::load_runs(recorded_run()), out, options);
   state.counters["frames"] = frames;
+  state.counters["cpu_s_with_ffmpeg"] = cpu_seconds() - cpu0;
   state.SetLabel(options.view == render::ViewKind::Top ? "top 1280x720" : "chase 1280x720");
   fs::remove(out);
 }
