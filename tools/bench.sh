@@ -42,7 +42,7 @@ commit="$(cd "$root" && git rev-parse --short HEAD 2>/dev/null || echo unknown)"
 } > "$work/table.md"
 
 # --- Google Benchmarks -------------------------------------------------------
-mapfile -t benches < <(find "$build" -type f -name 'trike_bench_*' -perm -u+x | LC_ALL=C sort)
+mapfile -t benches < <(find -L "$build" -type f -name 'trike_bench_*' -perm -u+x | LC_ALL=C sort)
 if [ "${#benches[@]}" -gt 0 ]; then
   {
     echo "| benchmark | time per iteration | CPU per iteration | iterations | counters |"
@@ -51,31 +51,25 @@ if [ "${#benches[@]}" -gt 0 ]; then
   for b in "${benches[@]}"; do
     name="$(basename "$b")"
     echo "== $name" >&2
-    if ! "$b" --benchmark_format=csv --benchmark_min_time="$min_time" > "$work/$name.csv" 2> "$work/$name.err"; then
-      echo "| $name | failed: $(tail -1 "$work/$name.err") | | | |" >> "$work/table.md"
+    if ! "$b" --benchmark_format=json --benchmark_min_time="$min_time" > "$work/$name.json" 2> "$work/$name.err"; then
+      echo "| $name | failed: $(tail -1 "$work/$name.err" | tr '|' '/') | | | |" >> "$work/table.md"
       continue
     fi
-    # Google Benchmark's CSV: name, iterations, real_time, cpu_time,
-    # time_unit, bytes_per_second, items_per_second, label, error_occurred,
-    # error_message, then one column per user counter.
-    awk -v bin="$name" '
-      function fmt(v) { return (v >= 100 ? sprintf("%.0f", v) : v >= 10 ? sprintf("%.1f", v) : sprintf("%.3g", v)) }
-      /^name,/ { n = split($0, header, ","); started = 1; next }
-      !started { next }
-      {
-        # Split respecting quoted names.
-        m = 0; line = $0
-        while (length(line) > 0) {
-          if (substr(line, 1, 1) == "\"") { e = index(substr(line, 2), "\""); f = substr(line, 2, e - 1); line = substr(line, e + 3) }
-          else { e = index(line, ","); if (e == 0) { f = line; line = "" } else { f = substr(line, 1, e - 1); line = substr(line, e + 1) } }
-          cell[++m] = f
-        }
-        counters = ""
-        if (cell[7] != "") counters = counters fmt(cell[7]) " items/s "
-        for (i = 11; i <= n; i++) if (cell[i] != "") counters = counters header[i] " = " fmt(cell[i]) " "
-        if (cell[9] == "true") counters = "error: " cell[10]
-        printf("| %s: %s | %s %s | %s %s | %s | %s |\n", bin, cell[1], fmt(cell[3]), cell[5], fmt(cell[4]), cell[5], cell[2], counters)
-      }' "$work/$name.csv" >> "$work/table.md"
+    # One row per benchmark (aggregates too, when a benchmark repeats);
+    # user counters, and items per second, go into the last column.
+    jq -r --arg bin "$name" '
+      def num: if . >= 100 then (. | round | tostring) elif . >= 10 then ((. * 10 | round) / 10 | tostring)
+               else ((. * 1000 | round) / 1000 | tostring) end;
+      def standard: ["name","family_index","per_family_instance_index","run_name","run_type","repetitions",
+                     "repetition_index","threads","iterations","real_time","cpu_time","time_unit",
+                     "aggregate_name","aggregate_unit","error_occurred","error_message","label"];
+      .benchmarks[]
+      | . as $b
+      | ([to_entries[] | select(.key as $k | standard | any(. == $k) | not) | select(.value | type == "number")
+          | "\(.key) = \(.value | num)"] | join(", ")) as $counters
+      | "| \($bin): \(.name) | \(.real_time | num) \(.time_unit) | \(.cpu_time | num) \(.time_unit) | \(.iterations) | "
+        + (if $b.error_occurred then "error: \($b.error_message)" else $counters end) + " |"
+    ' "$work/$name.json" >> "$work/table.md"
   done
   echo >> "$work/table.md"
 else

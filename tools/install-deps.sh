@@ -19,6 +19,7 @@ packages=(
   fonts-dejavu-core      # font for figure labels
   ffmpeg                 # MP4/GIF encoding, ffprobe in tests
   python3 python3-matplotlib python3-numpy  # time-series figures
+  jq                     # tools/bench.sh reads the benchmarks' JSON
 )
 
 missing=()
