@@ -84,7 +84,7 @@ TopLayout compute_top_layout(const std::vector<RunTrack>& runs, int width, int h
   // Legend in the corner of the plot that covers the fewest path points.
   float w = 0;
   for (const auto& r : runs) w = std::max(w, font.text_width(kTick, legend_label(r)));
-  if (any_sensed(runs)) w = std::max(w, font.text_width(kTick, "sensed obstacle point"));
+  if (any_sensed(runs)) w = std::max(w, font.text_width(kTick, "sensed obstacle points"));
   const float row = 1.45f * tick, swatch = 2.0f * tick, padx = 0.7f * tick;
   const int entries = static_cast<int>(runs.size()) + (any_sensed(runs) ? 1 : 0);
   const float lw = padx * 3 + swatch + w, lh = row * entries + 0.7f * tick;
@@ -122,6 +122,7 @@ TopView::TopView(const std::vector<RunTrack>& runs, int width, int height, int s
   for (const auto& r : runs) duration = std::max(duration, r.duration_s());
   footprint_interval_s_ = nice_ceil(std::max(duration, 1.0) / 14.0);
   background_ = std::make_unique<RenderTarget>(gl, width, height, samples);
+  history_ = std::make_unique<RenderTarget>(gl, width, height, samples);
   over_ = painter.make_layer();
   timeline_ = painter.make_layer();
   dynamic_under_ = painter.make_layer();
@@ -211,7 +212,7 @@ void TopView::build_static() {
   c.ring(D, 1.5f * mk, 1.6f * s, kInk);
   c.line({D.x - mk, D.y - mk}, {D.x + mk, D.y + mk}, 1.6f * s, kInk);
   c.line({D.x - mk, D.y + mk}, {D.x + mk, D.y - mk}, 1.6f * s, kInk);
-  c.text("I", I.x + 1.6f * mk, I.y - 1.6f * mk, kLabel, kInk);
+  c.text("I", I.x - 2.4f * mk, I.y - 1.8f * mk, kLabel, kInk, Align::Right);
   c.text("D", D.x + 2.0f * mk, D.y - 1.8f * mk, kLabel, kInk);
 
   c.rect(L.legend_x0, L.legend_y0, L.legend_x1, L.legend_y1, kPaper.with_alpha(0.92f));
@@ -227,8 +228,9 @@ void TopView::build_static() {
   }
   if (any_sensed(runs_)) {
     const P2 p{L.legend_x0 + 0.7f * tick + 0.5f * swatch, L.legend_swatch.back().y + row};
-    c.disc(p, 2.2f * s, kSensed);
-    c.text_middle("sensed obstacle point", p.x + 0.5f * swatch + 0.7f * tick, p.y, kTick, kInk);
+    // One plant: red dots; several: each plant's dots in its colour, keyed grey.
+    c.disc(p, 2.2f * s, runs_.size() > 1 ? rgb_hex(0x666666) : kSensed);
+    c.text_middle(runs_.size() > 1 ? "sensed obstacle points" : "sensed obstacle point", p.x + 0.5f * swatch + 0.7f * tick, p.y, kTick, kInk);
   }
   painter_.upload(over_, c, false);
 }
@@ -300,23 +302,58 @@ void TopView::footprint(Canvas2D& c, const Vec2& pos, double heading, double ste
   c.line(L.to_px(hub - dir), L.to_px(hub + dir), (current ? 3.0f : 2.0f) * s, color.with_alpha(current ? 1.0f : 0.75f));
 }
 
-void TopView::draw(double time_s, const RenderTarget& target) {
+void TopView::advance_history(double time_s) {
   const TopLayout& L = layout_;
-  target.copy_from(*background_);
+  if (time_s < history_time_s_ || history_time_s_ < 0) {
+    history_->copy_from(*background_);
+    history_path_.assign(runs_.size(), 0);
+    history_dots_.assign(runs_.size(), 0);
+    history_footprints_.assign(runs_.size(), 0);
+  }
+  history_->bind();
   painter_.begin(L.width, L.height);
-
-  // Footprints first so that the paths stay visible through them.
+  gl_.Enable(GL_SCISSOR_TEST);
+  gl_.Scissor(static_cast<GLint>(L.plot_x0), static_cast<GLint>(L.height - L.plot_y1),
+              static_cast<GLsizei>(L.plot_x1 - L.plot_x0), static_cast<GLsizei>(L.plot_y1 - L.plot_y0));
+  // Footprints at regular intervals, under the paths drawn after them.
   canvas_.clear();
   for (std::size_t k = 0; k < runs_.size(); ++k) {
     const RunTrack& r = runs_[k];
     const Color col = plant_color(r.plant, static_cast<int>(k));
     const double until = std::min(time_s, r.duration_s());
-    for (double t = 0; t < until - 0.25 * footprint_interval_s_; t += footprint_interval_s_) {
+    for (std::size_t n = history_footprints_[k];; ++n) {
+      const double t = static_cast<double>(n) * footprint_interval_s_;
+      if (t >= until - 0.25 * footprint_interval_s_) break;
       const auto p = r.pose_at(t);
       footprint(canvas_, p.position_m, p.heading_rad, p.steer_rad, col, false);
+      history_footprints_[k] = n + 1;
     }
   }
-  painter_.upload(dynamic_under_, canvas_, true);
+  if (!canvas_.vertices().empty()) {
+    painter_.upload(dynamic_under_, canvas_, true);
+    painter_.draw(dynamic_under_);
+  }
+  for (std::size_t k = 0; k < runs_.size(); ++k) {
+    const std::size_t row = runs_[k].row_at(time_s);
+    const std::size_t path = paths_[k].count_at_row[row], dots = dots_[k].count_at_row[row];
+    if (path > history_path_[k])
+      painter_.draw_solids(timeline_, paths_[k].first + history_path_[k], path - history_path_[k]);
+    if (dots > history_dots_[k])
+      painter_.draw_solids(timeline_, dots_[k].first + history_dots_[k], dots - history_dots_[k]);
+    history_path_[k] = std::max(history_path_[k], path);
+    history_dots_[k] = std::max(history_dots_[k], dots);
+  }
+  gl_.Disable(GL_SCISSOR_TEST);
+  history_time_s_ = time_s;
+}
+
+void TopView::draw(double time_s, const RenderTarget& target) {
+  const TopLayout& L = layout_;
+  advance_history(time_s);
+  target.copy_from(*history_);
+  painter_.begin(L.width, L.height);
+
+  // The robots now, then frame, markers and legend.
   canvas_.clear();
   for (std::size_t k = 0; k < runs_.size(); ++k) {
     const auto p = runs_[k].pose_at(time_s);
@@ -327,16 +364,6 @@ void TopView::draw(double time_s, const RenderTarget& target) {
   std::snprintf(stamp, sizeof stamp, "t = %.2f s", time_s);
   canvas_.text(stamp, L.plot_x1, L.plot_y0 - 0.7f * font_.pixel_size(kTitle), kLabel, style::kInk, Align::Right);
   painter_.upload(dynamic_over_, canvas_, true);
-
-  gl_.Enable(GL_SCISSOR_TEST);
-  gl_.Scissor(static_cast<GLint>(L.plot_x0), static_cast<GLint>(L.height - L.plot_y1),
-              static_cast<GLsizei>(L.plot_x1 - L.plot_x0), static_cast<GLsizei>(L.plot_y1 - L.plot_y0));
-  painter_.draw(dynamic_under_);
-  for (std::size_t k = 0; k < runs_.size(); ++k)
-    painter_.draw_solids(timeline_, paths_[k].first, paths_[k].count_at_row[runs_[k].row_at(time_s)]);
-  for (std::size_t k = 0; k < runs_.size(); ++k)
-    painter_.draw_solids(timeline_, dots_[k].first, dots_[k].count_at_row[runs_[k].row_at(time_s)]);
-  gl_.Disable(GL_SCISSOR_TEST);
   painter_.draw(dynamic_over_);
   painter_.draw(over_);
 }

@@ -55,7 +55,16 @@ class TopView {
   // Everything under the paths that never changes (paper, grid, obstacles,
   // tick labels) is drawn once here and copied into each frame.
   std::unique_ptr<RenderTarget> background_;
+  // The background plus everything that only accumulates with time (past
+  // footprints, paths, sensed dots) up to history_time_s_. Frames moving
+  // forward add only what is new, so a frame's cost does not grow with the
+  // length of the run; a frame earlier than the last one starts over.
+  std::unique_ptr<RenderTarget> history_;
+  double history_time_s_ = -1.0;
+  std::vector<std::size_t> history_path_, history_dots_;  // per plant: vertices drawn
+  std::vector<std::size_t> history_footprints_; // per plant: footprints drawn
   Layer2D over_, timeline_, dynamic_under_, dynamic_over_;
+  void advance_history(double time_s);
   std::vector<Timeline> paths_, dots_;
   Canvas2D canvas_;
 
