@@ -36,3 +36,5 @@ add_dependencies(cli_test trike)
 trike_add_test(bullet_compare_test SOURCES bullet_compare_test.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(bullet_compare_test PRIVATE TRIKE_EXECUTABLE="$<TARGET_FILE:trike>")
 add_dependencies(bullet_compare_test trike)
+trike_add_test(batch_test SOURCES batch_test.cpp LIBS trike_batch)
+add_dependencies(batch_test trike)  # its CLI tests run the trike binary
