@@ -1,5 +1,9 @@
 #include "controller/thesis_controller.hpp"
 
+#include <string>
+
+#include "model/numerical_fault.hpp"
+
 namespace trike {
 
 ThesisController::ThesisController(const TricycleParams& robot, const ControllerParams& params)
@@ -40,6 +44,10 @@ ControlOutput ThesisController::update(const PlanarState& measured, const std::v
   out.block_b = thesis_inverse_dynamics(
       robot_, {out.accel_cmd_body_mps2, out.block_a.omega2_radps, out.block_a.yaw_rate_radps, measured.steer_rad});
   out.actuation.drive_torque_Nm = out.block_b.drive_torque_Nm;
+  // An unsolved Block B leaves tau_1 = 0: driving on with it would hide the fault.
+  if (!out.block_b.solved)
+    throw NumericalFault("Block B: the 5x5 system of eq. 3.56 is singular or ill-conditioned at delta = " +
+                         std::to_string(measured.steer_rad) + " rad");
 
   previous_accel_body_mps2_ = out.accel_cmd_body_mps2;
   return out;

@@ -69,6 +69,8 @@ class ThesisController {
   // Forget the previous commanded acceleration (start of a run).
   void reset();
 
+  // One control period. Throws NumericalFault when Block B cannot be solved
+  // (the runner ends the run as "diverged" with that reason).
   ControlOutput update(const PlanarState& measured, const std::vector<SensedPoint>& obstacle_points);
 
   const ControllerParams& params() const { return params_; }

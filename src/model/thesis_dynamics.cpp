@@ -64,7 +64,13 @@ ThesisInverseDynamicsOutput thesis_inverse_dynamics(const TricycleParams& p, con
 
   ThesisInverseDynamicsOutput out;
   const Eigen::FullPivLU<Eigen::Matrix<double, 5, 5>> lu(A);
-  if (!lu.isInvertible()) return out;  // solved = false
+  // Singular, or so ill-conditioned that the forces lose more than ten of
+  // sixteen digits: the matrix tends to singular as c -> 0 or I_cm -> inf (row 4
+  // becomes q1 times row 2), where the solve returned torques of 1e9 N m that
+  // looked like data. The shipped robot's reciprocal condition is >= 0.047
+  // over every delta; a 0.01 kg frame still gives 5e-7.
+  constexpr double kMinReciprocalCondition = 1e-10;
+  if (!lu.isInvertible() || !(lu.rcond() >= kMinReciprocalCondition)) return out;  // solved = false
   const Eigen::Matrix<double, 5, 1> f = lu.solve(rhs);
   const double Fx1 = f(0), Fy1 = f(1), Fx2 = f(2), Fy2 = f(3), Fx3 = f(4), Fy3 = Fy2;  // eq. 3.55
   out.solved = f.allFinite();

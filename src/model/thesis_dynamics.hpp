@@ -18,7 +18,7 @@ struct ThesisInverseDynamicsInput {
 struct ThesisInverseDynamicsOutput {
   double drive_torque_Nm = 0.0;  // tau_1, eq. 3.57
   WheelForces forces;            // F from eq. 3.56, G from eq. 3.58
-  bool solved = false;           // false when the 5x5 system of eq. 3.56 is singular
+  bool solved = false;           // false when the 5x5 system of eq. 3.56 is singular or ill-conditioned (rcond < 1e-10)
 };
 
 // Block B: solve eq. 3.56 (with the row corrections of ERRATA.md) for
