@@ -35,6 +35,14 @@ std::string where(const std::string& file, const toml::source_region& r) {
 }
 
 toml::table parse_toml_file(const std::string& path, const char* what) {
+  // A regular file of bounded size (a device named by mistake is never read).
+  std::error_code ec;
+  const auto status = fs::status(path, ec);
+  if (fs::exists(status) && !fs::is_regular_file(status))
+    throw InputError(path + ": not a regular file (expected a " + std::string(what) + ")");
+  if (const auto bytes = fs::file_size(path, ec); !ec && bytes > kMaxInputFileBytes)
+    throw InputError(path + ": the " + std::string(what) + " is larger than the limit of " +
+                     std::to_string(kMaxInputFileBytes) + " bytes");
   try {
     return toml::parse_file(path);
   } catch (const toml::parse_error& e) {
@@ -79,7 +87,8 @@ std::vector<PathSegment> split_path(const std::string& path) {
       const auto close = part.find(']', open);
       if (close != part.size() - 1 || close == open + 1) throw std::invalid_argument("bad index in '" + part + "'");
       const std::string digits = part.substr(open + 1, close - open - 1);
-      if (!std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
+      // At most 9 digits, so that stoul cannot overflow (no scene has 10^9 obstacles).
+      if (digits.size() > 9 || !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
         throw std::invalid_argument("bad index in '" + part + "'");
       s.index = std::stoul(digits);
       part = part.substr(0, open);
@@ -206,8 +215,11 @@ RandomObstacleField read_field(const std::string& file, const toml::table& t, co
   RandomObstacleField f;
   const toml::node* count = t.get("count");
   if (!count) fail(file, t.source(), "random_obstacles.count", "missing; expected the number of circles");
-  if (!count->is_integer() || count->as_integer()->get() < 0 || count->as_integer()->get() > 100000)
-    fail(file, count->source(), p + "count", "expected an integer in [0, 100000], got " + format_value(*count));
+  if (!count->is_integer() || count->as_integer()->get() < 0 ||
+      count->as_integer()->get() > static_cast<int64_t>(kMaxObstacles))
+    fail(file, count->source(), p + "count",
+         "expected an integer in [0, " + std::to_string(kMaxObstacles) + "] (the scene limit of obstacles), got " +
+             format_value(*count));
   f.count = static_cast<int>(count->as_integer()->get());
   auto range = [&](const toml::node* n, const std::string& key, bool positive) -> Range {
     const toml::array* a = n ? n->as_array() : nullptr;
@@ -226,7 +238,10 @@ RandomObstacleField read_field(const std::string& file, const toml::table& t, co
     const toml::table* at = a->as_table();
     if (!at) fail(file, a->source(), p + "area", "expected { x = [lo, hi], y = [lo, hi] }");
     for (const auto& [k, v] : *at)
-      if (k != "x" && k != "y") fail(file, v.source(), p + "area." + std::string(k.str()), "unknown key (valid: x, y)");
+      if (k != "x" && k != "y")
+        fail(file, k.source().begin.line ? k.source() : v.source(), p + "area." + std::string(k.str()),
+             "unknown key in random_obstacles.area; did you mean '" +
+                 nearest_valid_name(std::string(k.str()), {"x", "y"}) + "'? (valid keys: x, y)");
     f.area_x_m = range(at->get("x"), "area.x", false);
     f.area_y_m = range(at->get("y"), "area.y", false);
   } else {
@@ -255,7 +270,10 @@ Sweep read_sweep(const std::string& file) {
   const toml::table root = parse_toml_file(file, "sweep file");
   for (const auto& [k, v] : root)
     if (k != "base" && k != "axes" && k != "random_obstacles")
-      fail(file, v.source(), std::string(k.str()), "unknown key at the top level (valid keys: base, axes, random_obstacles)");
+      fail(file, k.source().begin.line ? k.source() : v.source(), std::string(k.str()),
+           "unknown key at the top level; did you mean '" +
+               nearest_valid_name(std::string(k.str()), {"base", "axes", "random_obstacles"}) +
+               "'? (valid keys: base, axes, random_obstacles)");
   const toml::node* base = root.get("base");
   if (!base || !base->is_string())
     fail(file, base ? base->source() : toml::source_region{}, "base",
@@ -278,8 +296,9 @@ Sweep read_sweep(const std::string& file) {
     const std::vector<std::string> valid = {"count", "radius_m", "keep_out_m", "area", "seed", "seeds", "fields"};
     for (const auto& [k, v] : *t)
       if (std::find(valid.begin(), valid.end(), std::string(k.str())) == valid.end())
-        fail(file, v.source(), "random_obstacles." + std::string(k.str()),
-             "unknown key (valid keys: count, radius_m, keep_out_m, area, seed, seeds, fields)");
+        fail(file, k.source().begin.line ? k.source() : v.source(), "random_obstacles." + std::string(k.str()),
+             "unknown key in [random_obstacles]; did you mean '" + nearest_valid_name(std::string(k.str()), valid) +
+                 "'? (valid keys: count, radius_m, keep_out_m, area, seed, seeds, fields)");
     const toml::node* seeds = t->get("seeds");
     const toml::node* fields = t->get("fields");
     if (seeds && fields) fail(file, fields->source(), "random_obstacles.fields", "give seeds or fields, not both");
@@ -302,10 +321,20 @@ Sweep read_sweep(const std::string& file) {
       s.axes.push_back(Axis{"random_obstacles.seed", a, fields->source()});
     }
     // Checked once as written (the first field), so a malformed table is bad input.
-    (void)read_field(file, field, s.base_scene.start_position_m, s.base_scene.goal_position_m);
+    // (The original table, not the copy: copies lose their source positions.)
+    (void)read_field(file, *t, s.base_scene.start_position_m, s.base_scene.goal_position_m);
     s.random = field;
   }
   std::sort(s.axes.begin(), s.axes.end(), [](const Axis& a, const Axis& b) { return a.key < b.key; });
+  // The run list is the product of the axes' lengths: bounded before any run is resolved.
+  std::size_t total_runs = 1;
+  for (const Axis& a : s.axes) {
+    if (a.values.size() > kMaxBatchRuns / total_runs)
+      fail(file, a.region, "axes." + a.key,
+           "with this axis's " + std::to_string(a.values.size()) +
+               " values the sweep's axes multiply to more runs than the limit of " + std::to_string(kMaxBatchRuns));
+    total_runs *= a.values.size();
+  }
   for (std::size_t i = 1; i < s.axes.size(); ++i)
     if (s.axes[i].key == s.axes[i - 1].key) fail(file, s.axes[i].region, "axes." + s.axes[i].key, "given twice");
 
@@ -333,9 +362,15 @@ Sweep read_sweep(const std::string& file) {
     try {
       (void)load_scene_from_string(text.str(), kPendingSource);
     } catch (const InputError& e) {
-      const std::string message = e.what();
-      if (message.find("unknown key") != std::string::npos || message.find("expected a table") != std::string::npos)
+      std::string message = e.what();
+      if (message.find("unknown key") != std::string::npos || message.find("expected a table") != std::string::npos) {
+        // Drop the loader's "<resolved scene>:L:C: " prefix: that text exists only in memory.
+        if (message.rfind(kPendingSource, 0) == 0) {
+          const auto colon_space = message.find(": ");
+          if (colon_space != std::string::npos) message.erase(0, colon_space + 2);
+        }
         fail(file, axis.region, "axes." + axis.key, "not a scene key: " + message);
+      }
     }
   }
   return s;
@@ -467,6 +502,11 @@ BatchPlan plan_batch(const std::vector<std::string>& scene_paths, const std::vec
   BatchPlan plan;
   for (const std::string& path : sweep_paths) {
     const Sweep sweep = read_sweep(path);
+    std::size_t sweep_runs = 1;
+    for (const Axis& a : sweep.axes) sweep_runs *= a.values.size();  // <= kMaxBatchRuns (read_sweep)
+    if (pending.size() + sweep_runs > kMaxBatchRuns)
+      throw InputError(path + ": the batch would have " + std::to_string(pending.size() + sweep_runs) +
+                       " runs with this sweep; the limit is " + std::to_string(kMaxBatchRuns) + " runs");
     for (const Axis& a : sweep.axes)
       if (std::find(plan.axis_columns.begin(), plan.axis_columns.end(), a.key) == plan.axis_columns.end())
         plan.axis_columns.push_back(a.key);

@@ -39,6 +39,10 @@
 
 namespace trike::batch {
 
+// Runs in one batch (scene files plus every sweep's product of axes), checked
+// before any run is resolved (scenes/README.md, "Limits").
+inline constexpr std::size_t kMaxBatchRuns = 100'000;
+
 struct BatchRun {
   std::size_t index = 0;
   std::string id;

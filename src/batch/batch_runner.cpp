@@ -266,7 +266,10 @@ BatchReport run_batch(const BatchPlan& plan, const BatchOptions& options) {
     if (std::count(options.plants.begin(), options.plants.end(), p) > 1)
       throw InputError("--plants: '" + p + "' is given twice");
   }
-  if (options.jobs < 1) throw InputError("--jobs: expected at least 1");
+  // One thread per job: beyond 256 a typo would spawn thousands of threads.
+  if (options.jobs < 1 || options.jobs > 256)
+    throw InputError("--jobs: expected an integer in [1, 256] (0 on the command line: one per core), got " +
+                     std::to_string(options.jobs));
   if (options.shard.count < 1 || options.shard.index >= options.shard.count) throw InputError("--shard: I must be < N");
   if (options.out_dir.empty()) throw InputError("--out: give an output directory");
   const nlohmann::json manifest = manifest_json(plan, options.plants, options.shard);

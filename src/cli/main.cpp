@@ -3,8 +3,11 @@
 // 2 on bad input or usage, 1 on an internal failure.
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <exception>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "cli/compare_command.hpp"
 #include "cli/render_command.hpp"
@@ -13,6 +16,7 @@
 #include "cli/run_command.hpp"
 #include "cli/run_support.hpp"
 #include "scene/input_error.hpp"
+#include "scene/scene_loader.hpp"
 
 int main(int argc, char** argv) {
   using namespace trike::cli;
@@ -25,6 +29,15 @@ int main(int argc, char** argv) {
   add_batch_command(app);
   add_render_command(app);
   add_compare_command(app);
+
+  // A misspelt subcommand would otherwise get CLI11's "A subcommand is required".
+  std::vector<std::string> names;
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) names.push_back(sub->get_name());
+  if (argc > 1 && argv[1][0] != '-' && std::find(names.begin(), names.end(), argv[1]) == names.end()) {
+    std::cerr << "trike: unknown subcommand '" << argv[1] << "'; did you mean '"
+              << trike::nearest_valid_name(argv[1], names) << "'?\nRun with --help for usage.\n";
+    return kExitBadInput;
+  }
 
   try {
     app.parse(argc, argv);

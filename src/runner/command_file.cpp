@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <optional>
 
@@ -99,6 +100,10 @@ CommandSchedule parse_command_csv(std::istream& in, const std::string& source_na
     ++line_number;
     if (blank(line)) continue;
     ++data_row;
+    if (data_row > kMaxCommandRows)
+      throw InputError(source_name + ":" + std::to_string(line_number) + ": more than " +
+                       std::to_string(kMaxCommandRows) + " command rows; the limit is " +
+                       std::to_string(kMaxCommandRows));
     const std::string where =
         source_name + ":" + std::to_string(line_number) + ": row " + std::to_string(data_row) + ": ";
     const std::vector<std::string> cells = split(line);
@@ -128,6 +133,11 @@ CommandSchedule parse_command_csv(std::istream& in, const std::string& source_na
 }
 
 CommandSchedule read_command_file(const std::string& path) {
+  // A device or FIFO named by mistake would be read without end.
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+    throw InputError(path + ": not a regular file (expected a command file, CSV)");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open the command file");
   return parse_command_csv(in, path);

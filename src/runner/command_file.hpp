@@ -14,6 +14,10 @@
 
 namespace trike {
 
+// Rows in a command file: twice the longest run a scene may ask for (a
+// trajectory.csv has one row per control period), checked while reading.
+inline constexpr std::size_t kMaxCommandRows = 2'000'000;
+
 struct CommandRow {
   double t_s = 0.0;     // time from which this command holds, s
   Actuation actuation;  // tau_1 and delta_r
@@ -37,8 +41,9 @@ class CommandSchedule {
   std::string source_;
 };
 
-// Reads a command file. Errors (cannot open, empty, missing column, bad or
-// non-finite number, unsorted time) are InputErrors naming the file and the
+// Reads a command file. Errors (cannot open, not a regular file, empty,
+// missing column, bad or non-finite number, unsorted time, more than
+// kMaxCommandRows rows) are InputErrors naming the file and the
 // row (the line number in the file, 1 = header).
 CommandSchedule read_command_file(const std::string& path);
 CommandSchedule parse_command_csv(std::istream& in, const std::string& source_name);

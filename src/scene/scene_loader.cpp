@@ -4,6 +4,7 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <optional>
@@ -99,6 +100,11 @@ std::optional<SceneIssue> find_issue(const Scene& s) {
     return issue("simulation.control_period_s", "expected a time step > 0 and <= duration_s (" +
                                                     format_number(s.duration_s) + "), got " +
                                                     format_number(s.control_period_s));
+  // Compared in floating point: the quotient may exceed every integer type.
+  if (s.duration_s / s.control_period_s > static_cast<double>(kMaxControlPeriods))
+    return issue("simulation.duration_s", "asks for " + format_number(s.duration_s / s.control_period_s) +
+                                              " control periods (duration_s / control_period_s); the limit is " +
+                                              std::to_string(kMaxControlPeriods));
   if (!s.start_position_m.allFinite()) return issue("start.position_m", "expected finite coordinates");
   if (!finite(s.start_heading_deg)) return issue("start.heading_deg", "expected a finite number");
   if (!s.goal_position_m.allFinite()) return issue("goal.position_m", "expected finite coordinates");
@@ -130,6 +136,9 @@ std::optional<SceneIssue> find_issue(const Scene& s) {
     return issue("repulsion.influence_radius_m",
                  "expected a number > 0, got " + format_number(s.repulsion.influence_radius_m));
 
+  if (s.obstacles.size() > kMaxObstacles)
+    return issue("obstacles", "has " + std::to_string(s.obstacles.size()) + " entries; the limit is " +
+                                  std::to_string(kMaxObstacles));
   for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
     const Obstacle& o = s.obstacles[i];
     const std::string key = "obstacles[" + std::to_string(i) + "]";
@@ -169,15 +178,29 @@ std::optional<SceneIssue> find_issue(const Scene& s) {
     return issue("bullet.physics_step_s", "expected a time step > 0 and <= control_period_s (" +
                                               format_number(s.control_period_s) + "), got " +
                                               format_number(s.bullet.physics_step_s));
-  if (s.bullet.solver_iterations < 1)
-    return issue("bullet.solver_iterations", "expected an integer >= 1, got " + std::to_string(s.bullet.solver_iterations));
+  const auto substep_limits = [&](double substep_s, const std::string& key) -> std::optional<SceneIssue> {
+    if (s.control_period_s / substep_s > static_cast<double>(kMaxSubstepsPerPeriod))
+      return issue(key, "asks for " + format_number(s.control_period_s / substep_s) +
+                            " substeps per control period; the limit is " + std::to_string(kMaxSubstepsPerPeriod));
+    if (s.duration_s / substep_s > static_cast<double>(kMaxSubsteps))
+      return issue(key, "asks for " + format_number(s.duration_s / substep_s) +
+                            " substeps over duration_s; the limit is " + std::to_string(kMaxSubsteps));
+    return std::nullopt;
+  };
+  if (auto i = substep_limits(s.exact.substep_s, "exact.substep_s")) return i;
+  if (auto i = substep_limits(s.bullet.physics_step_s, "bullet.physics_step_s")) return i;
+  if (s.bullet.solver_iterations < 1 || s.bullet.solver_iterations > kMaxSolverIterations)
+    return issue("bullet.solver_iterations", "expected an integer in [1, " + std::to_string(kMaxSolverIterations) +
+                                                 "], got " + std::to_string(s.bullet.solver_iterations));
   if (!non_negative(s.bullet.friction))
     return issue("bullet.friction", "expected a coefficient >= 0, got " + format_number(s.bullet.friction));
   if (!positive(s.bullet.cm_height_m))
     return issue("bullet.cm_height_m", "expected a height > 0, got " + format_number(s.bullet.cm_height_m));
   if (!positive(s.bullet.obstacle_height_m))
     return issue("bullet.obstacle_height_m", "expected a height > 0, got " + format_number(s.bullet.obstacle_height_m));
-  if (s.sensor.rays < 1) return issue("sensor.rays", "expected an integer >= 1, got " + std::to_string(s.sensor.rays));
+  if (s.sensor.rays < 1 || s.sensor.rays > kMaxRays)
+    return issue("sensor.rays", "expected an integer in [1, " + std::to_string(kMaxRays) + "], got " +
+                                    std::to_string(s.sensor.rays));
   if (!positive(s.sensor.range_m))
     return issue("sensor.range_m", "expected a range > 0, got " + format_number(s.sensor.range_m));
   if (!non_negative(s.sensor.noise_std_m))
@@ -400,6 +423,9 @@ Scene read_scene(const toml::table& root, const std::string& file) {
     const toml::array* a = n->as_array();
     if (!a) r.fail(n->source(), "obstacles", std::string("expected an array of tables [[obstacles]], got ") +
                                                  type_name(n->type()));
+    if (a->size() > kMaxObstacles)
+      r.fail(n->source(), "obstacles", "has " + std::to_string(a->size()) + " entries; the limit is " +
+                                           std::to_string(kMaxObstacles));
     for (std::size_t i = 0; i < a->size(); ++i) {
       const toml::node& e = *a->get(i);
       const std::string path = "obstacles[" + std::to_string(i) + "]";
@@ -459,6 +485,10 @@ Scene read_scene(const toml::table& root, const std::string& file) {
 
 }  // namespace
 
+std::string nearest_valid_name(const std::string& word, const std::vector<std::string>& names) {
+  return nearest_name(word, names);
+}
+
 Scene load_scene_from_string(const std::string& toml_text, const std::string& source_name) {
   toml::table root;
   try {
@@ -472,6 +502,15 @@ Scene load_scene_from_string(const std::string& toml_text, const std::string& so
 }
 
 Scene load_scene(const std::string& path) {
+  // A regular file of bounded size: a device or a FIFO named by mistake
+  // would otherwise be read without end.
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+    throw InputError(path + ": not a regular file (expected a scene file)");
+  if (const auto bytes = std::filesystem::file_size(path, ec); !ec && bytes > kMaxInputFileBytes)
+    throw InputError(path + ": the scene file is larger than the limit of " + std::to_string(kMaxInputFileBytes) +
+                     " bytes");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open the scene file");
   std::ostringstream text;
