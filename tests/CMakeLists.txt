@@ -38,3 +38,7 @@ target_compile_definitions(bullet_compare_test PRIVATE TRIKE_EXECUTABLE="$<TARGE
 add_dependencies(bullet_compare_test trike)
 trike_add_test(batch_test SOURCES batch_test.cpp LIBS trike_batch)
 add_dependencies(batch_test trike)  # its CLI tests run the trike binary
+trike_add_test(bad_input_test SOURCES bad_input_test.cpp LIBS PkgConfig::TOMLPP)
+target_compile_definitions(bad_input_test PRIVATE TRIKE_EXECUTABLE="$<TARGET_FILE:trike>")
+add_dependencies(bad_input_test trike)
+trike_add_test(numerical_fault_test SOURCES numerical_fault_test.cpp LIBS trike_runner)
