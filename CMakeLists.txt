@@ -14,6 +14,7 @@ option(TRIKE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(TRIKE_WERROR "Treat warnings as errors" OFF)
 option(TRIKE_BUILD_TESTS "Build the test suite" ON)
 option(TRIKE_BUILD_BENCHMARKS "Build the Google Benchmarks" ON)
+option(TRIKE_FUZZ "Build the libFuzzer harnesses in tests/fuzz (clang only; tools/fuzz.sh)" OFF)
 
 find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -37,6 +38,20 @@ if(TRIKE_SANITIZE)
   target_link_options(trike_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
+# Fuzzing: coverage and sanitizers on every target, so the harnesses see
+# inside the parsers they drive.
+set(TRIKE_FUZZ_ENABLED OFF)
+if(TRIKE_FUZZ)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    set(TRIKE_FUZZ_ENABLED ON)
+    add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                        -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=address,undefined)
+  else()
+    message(WARNING "TRIKE_FUZZ needs clang (CXX=clang++); the fuzzers are not built")
+  endif()
+endif()
+
 add_subdirectory(src/model)
 add_subdirectory(controller)
 add_subdirectory(src/scene)
@@ -50,4 +65,7 @@ add_subdirectory(src/cli)
 if(TRIKE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(TRIKE_FUZZ_ENABLED)
+  add_subdirectory(tests/fuzz)
 endif()

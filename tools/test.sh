@@ -2,6 +2,7 @@
 # Installs what is missing, builds, and runs trike's whole test suite.
 #   tools/test.sh             unit and integration tests (ctest), then the regression set
 #   tools/test.sh --sanitize  the same under AddressSanitizer + UndefinedBehaviorSanitizer
+#   Without --sanitize it also runs each libFuzzer harness for TRIKE_FUZZ_SECONDS (default 20; 0 skips).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -10,7 +11,7 @@ sanitize=0
 for arg in "$@"; do
   case "$arg" in
     --sanitize) sanitize=1 ;;
-    -h|--help) sed -n '2,4p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,5p' "$0"; exit 0 ;;
     *) echo "test.sh: unknown option '$arg' (try --help)" >&2; exit 2 ;;
   esac
 done
@@ -29,3 +30,11 @@ fi
 
 echo "== unit and integration tests"
 ctest --test-dir "$TRIKE_BUILD_DIR" --output-on-failure -j "$(nproc)"
+
+echo "== bad-input table (tests/README.md) matches the binary's messages"
+python3 tools/bad_inputs.py --trike "$TRIKE_BUILD_DIR/src/cli/trike" --check
+
+if [ "$sanitize" = 0 ] && [ "${TRIKE_FUZZ_SECONDS:-20}" != 0 ]; then
+  echo "== fuzzers (${TRIKE_FUZZ_SECONDS:-20} s each)"
+  tools/fuzz.sh "${TRIKE_FUZZ_SECONDS:-20}"
+fi
