@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "controller/thesis_controller.hpp"
 #include "model/kinematics.hpp"
@@ -125,3 +126,4 @@ TEST(ThesisController, CarriedAccelerationEntersBlockAVelocity) {
 
 }  // namespace
 }  // namespace trike
+

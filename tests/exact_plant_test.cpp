@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <iomanip>
 #include <sstream>
 #include <string>
@@ -274,6 +275,20 @@ TEST(ExactPlant, NonFiniteInputIsANumericalFault) {
       NumericalFault);
 }
 
+
+// ERRATA L10: a command 2 pi away from the wheel's direction is the same
+// direction; the joint turns the short way (by -0.1 rad here), not through
+// 2 pi - 0.1 rad in one period.
+TEST(ExactPlant, SteersTheShortWayRound) {
+  const TricycleParams p;
+  for (SteeringMode mode : {SteeringMode::Ideal, SteeringMode::Realistic}) {
+    ExactPlant plant(p, servo(mode), ExactPlantOptions{}, Vec2(0.0, 0.0), 0.0);
+    plant.advance(command(0.0, 2.0 * std::numbers::pi - 0.1), 0.01);
+    const double steer = plant.state().steer_rad;
+    EXPECT_LT(steer, 0.0);
+    EXPECT_GE(steer, -0.1 - 1e-12);  // ideal reaches -0.1 exactly; the servo moves part of the way
+  }
+}
 
 // Closed loop: the thesis controller (impedance, Block A steering, Block B
 // torque) drives the exact plant through the Plant interface, free motion from

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 
 #include "model/numerical_fault.hpp"
@@ -144,11 +145,16 @@ void ExactPlant::advance_ideal(double tau1, double steer_cmd, double dt, int sub
 }
 
 StepReport ExactPlant::advance(const ControlOutput& control, double dt_s) {
-  const double tau1 = control.actuation.drive_torque_Nm, steer_cmd = control.actuation.steer_cmd_rad;
+  const double tau1 = control.actuation.drive_torque_Nm, raw_steer_cmd = control.actuation.steer_cmd_rad;
   if (!(dt_s > 0.0) || !std::isfinite(dt_s)) throw NumericalFault("exact plant: control period must be finite and > 0");
-  if (!std::isfinite(tau1) || !std::isfinite(steer_cmd))
+  if (!std::isfinite(tau1) || !std::isfinite(raw_steer_cmd))
     throw NumericalFault("exact plant: non-finite actuation (drive torque " + std::to_string(tau1) +
-                         " N m, steering command " + std::to_string(steer_cmd) + " rad)");
+                         " N m, steering command " + std::to_string(raw_steer_cmd) + " rad)");
+  // The steering joint turns the short way to the commanded direction: Block
+  // A's atan2 jumps by 2 pi where the velocity points straight back, and a
+  // servo taking the raw difference would swing the wheel round (ERRATA L10).
+  const double steer_cmd =
+      dyn_.steer_rad + std::remainder(raw_steer_cmd - dyn_.steer_rad, 2.0 * std::numbers::pi);
   // The small slack keeps dt_c = 10 substeps from becoming 11 by round-off.
   const int substeps = std::max(1, static_cast<int>(std::ceil(dt_s / options_.substep_s - 1e-9)));
 

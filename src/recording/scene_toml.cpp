@@ -65,6 +65,7 @@ std::string scene_to_toml(const Scene& s) {
 
   if (s.expect.outcome || s.expect.reach_time_s || s.expect.min_clearance_m) {
     o << "\n[expect]\n";
+    if (s.expect.plant) o << "plant = " << toml_quoted(*s.expect.plant) << "\n";
     if (s.expect.outcome) o << "outcome = " << toml_quoted(*s.expect.outcome) << "\n";
     if (s.expect.reach_time_s) o << "reach_time_s = " << range(*s.expect.reach_time_s) << "\n";
     if (s.expect.min_clearance_m) o << "min_clearance_m = " << range(*s.expect.min_clearance_m) << "\n";

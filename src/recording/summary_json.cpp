@@ -41,6 +41,7 @@ nlohmann::json summary_json(const Scene& scene, const RunSummary& summary, const
   j["settings"] = settings;
   if (expectation) {
     nlohmann::json e = nlohmann::json::object();
+    if (scene.expect.plant) e["plant"] = *scene.expect.plant;
     if (scene.expect.outcome) e["outcome"] = *scene.expect.outcome;
     if (scene.expect.reach_time_s) e["reach_time_s"] = range(*scene.expect.reach_time_s);
     if (scene.expect.min_clearance_m) e["min_clearance_m"] = range(*scene.expect.min_clearance_m);

@@ -52,6 +52,7 @@ bool TrappedDetector::push(double distance_to_goal_m) {
 
 std::optional<ExpectationCheck> check_expectations(const Expectations& expect, const RunSummary& summary) {
   if (!expect.outcome && !expect.reach_time_s && !expect.min_clearance_m) return std::nullopt;
+  if (expect.plant && *expect.plant != summary.plant) return std::nullopt;  // meant for another plant
   ExpectationCheck check;
   auto fail = [&](const std::string& what) {
     check.held = false;

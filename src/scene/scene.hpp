@@ -58,6 +58,7 @@ struct Range {
   bool contains(double v) const { return v >= lo && v <= hi; }
 };
 struct Expectations {
+  std::optional<std::string> plant;  // the plant they are for ("thesis", ...); unset: every plant
   std::optional<std::string> outcome;
   std::optional<Range> reach_time_s;
   std::optional<Range> min_clearance_m;

@@ -448,7 +448,9 @@ Scene read_scene(const toml::table& root, const std::string& file) {
   }
 
   if (auto t = r.table(root, "", "expect")) {
-    r.check_keys(*t, "expect", {"outcome", "reach_time_s", "min_clearance_m"});
+    r.check_keys(*t, "expect", {"plant", "outcome", "reach_time_s", "min_clearance_m"});
+    if (auto c = r.choice(*t, "expect", "plant", {"thesis", "exact", "bullet"}))
+      s.expect.plant = std::vector<std::string>{"thesis", "exact", "bullet"}[*c];
     if (auto c = r.choice(*t, "expect", "outcome", {"reached", "collided", "trapped", "timeout", "diverged"}))
       s.expect.outcome = std::vector<std::string>{"reached", "collided", "trapped", "timeout", "diverged"}[*c];
     if (auto p = r.pair(*t, "expect", "reach_time_s", "a range [lo, hi] in seconds"))
