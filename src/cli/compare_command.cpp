@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "cli/run_support.hpp"
+#include "render/renderer.hpp"
 #include "scene/input_error.hpp"
 #include "scene/scene_loader.hpp"
 
@@ -38,6 +39,11 @@ struct CompareOptions {
   std::string scene_path;
   std::string out_dir;
   std::string plants = "thesis,exact,bullet";
+  bool figure = true;          // DIR/compare.png
+  std::string video;           // optional MP4/GIF path
+  std::string view = "top";    // view of the video
+  std::string size = "1280x720";
+  std::string gl = "osmesa";
 };
 
 std::vector<std::string> split_plants(const std::string& list) {
@@ -183,6 +189,18 @@ void compare(const CompareOptions& o) {
   // Every input is checked before --out is touched.
   const Scene scene = load_scene(o.scene_path);
   const std::vector<std::string> plants = split_plants(o.plants);
+  render::RenderOptions render_options;
+  render_options.view = render::parse_view(o.view);
+  std::tie(render_options.width, render_options.height) = render::parse_size(o.size);
+  render_options.backend = render::parse_backend(o.gl);
+  render::validate(render_options);
+  std::optional<std::filesystem::path> video;
+  if (!o.video.empty()) {
+    video = o.video;
+    const render::OutputKind kind = render::output_kind(*video);
+    if (kind != render::OutputKind::Mp4 && kind != render::OutputKind::Gif)
+      throw InputError("--video " + o.video + ": expected a .mp4 or .gif file");
+  }
   check_output_dir(o.out_dir);
 
   std::map<std::string, RunResult> results;
@@ -221,6 +239,13 @@ void compare(const CompareOptions& o) {
   }
   std::filesystem::rename(tmp, path);
   print_table(j);
+
+  // Figures come from the recorded runs, never from rerunning physics.
+  if (o.figure || video) {
+    const render::CompareFigures written = render::write_compare_figures(o.out_dir, video, render_options);
+    std::cout << "figure: " << written.figure.string() << "\n";
+    if (written.video) std::cout << "video: " << written.video->string() << "\n";
+  }
 }
 
 }  // namespace
@@ -230,11 +255,16 @@ void add_compare_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "compare",
       "Run a scene closed loop on several plants and compare them against Bullet.\n"
-      "Writes DIR/<plant>/ run directories and DIR/compare.json; prints a table.\n"
+      "Writes DIR/<plant>/ run directories, DIR/compare.json and DIR/compare.png; prints a table.\n"
       "Exit 0 when the runs happened (whatever their outcomes), 2 on bad input.");
   cmd->add_option("scene", options->scene_path, "scene file (TOML, keys in scenes/README.md)")->required();
   cmd->add_option("--out", options->out_dir, "output directory (created after the inputs are checked)")->required();
   cmd->add_option("--plants", options->plants, "comma-separated plants")->capture_default_str();
+  cmd->add_flag("!--no-figure", options->figure, "do not write DIR/compare.png (top view of every plant)");
+  cmd->add_option("--video", options->video, "also write this video of the runs (.mp4 or .gif)");
+  cmd->add_option("--view", options->view, "view of the video: top or chase")->capture_default_str();
+  cmd->add_option("--size", options->size, "video size WxH, even")->capture_default_str();
+  cmd->add_option("--gl", options->gl, "offscreen OpenGL backend: osmesa or egl")->capture_default_str();
   cmd->callback([options] { compare(*options); });
 }
 
