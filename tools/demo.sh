@@ -1,12 +1,24 @@
 #!/usr/bin/env bash
 # trike's main job: installs what is missing, builds, runs the thesis's
-# Fig. 5.4b scene and says where the outputs are.
+# Fig. 5.4b scene on the thesis loop, the exact plant and Bullet, compares
+# them, renders the comparison figure, a video and the time-series figures,
+# and says where the outputs are.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 tools/install-deps.sh
+echo "demo: building (a few minutes the first time)" >&2
 tools/build.sh >/dev/null
-out="$root/out/demo"
-rm -rf "$out/fig5_4b"
-build/src/cli/trike run scenes/fig5_4b.toml --plant thesis --out "$out/fig5_4b"
-echo "outputs: $out/fig5_4b/{trajectory.csv,summary.json,scene.toml}"
+trike="$root/build/src/cli/trike"
+out="$root/out/demo/fig5_4b"
+rm -rf "$out"
+"$trike" compare scenes/fig5_4b.toml --out "$out" --video "$out/fig5_4b.mp4"
+/usr/bin/python3 tools/plot.py "$out" --out "$out/figures"
+cat <<TXT
+
+demo outputs in $out:
+  compare.json, compare.png        the three plants side by side (top view)
+  fig5_4b.mp4                      the runs as a video
+  figures/*.png                    T(t), Q(t), tau_1(t), steering, clearance, plant differences
+  thesis/ exact/ bullet/           each run's trajectory.csv, summary.json, scene.toml
+TXT
