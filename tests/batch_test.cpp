@@ -193,6 +193,18 @@ TEST(SweepPlan, InvalidSweptValueIsThatRunsErrorInTheLoadersWords) {
   EXPECT_NE(e.find("controller.stiffness_N_per_m: expected a finite gain >= 0, got -2"), std::string::npos) << e;
 }
 
+TEST(SweepPlan, SweptRunsCheckTheSweepsExpectNotTheBases) {
+  const fs::path d = fresh_dir("expect");
+  write(d / "short.toml", std::string(kSceneToml) + "[expect]\noutcome = \"reached\"\n");
+  write(d / "plain.toml", "base = \"short.toml\"\n[axes]\n\"start.heading_deg\" = [0.0]\n");
+  write(d / "own.toml", "base = \"short.toml\"\n[axes]\n\"start.heading_deg\" = [0.0]\n[expect]\noutcome = \"collided\"\n");
+  const BatchPlan plan = plan_batch({(d / "short.toml").string()}, {(d / "plain.toml").string(), (d / "own.toml").string()});
+  ASSERT_EQ(plan.runs.size(), 3u);
+  EXPECT_EQ(plan.runs[0].scene->expect.outcome, std::optional<std::string>("reached"));  // the scene as written
+  EXPECT_FALSE(plan.runs[1].scene->expect.outcome);                                      // swept: dropped
+  EXPECT_EQ(plan.runs[2].scene->expect.outcome, std::optional<std::string>("collided"));  // the sweep's own
+}
+
 TEST(SweepPlan, BadSweepFilesAreInputErrors) {
   const fs::path d = fresh_dir("badsweep");
   write(d / "short.toml", kSceneToml);

@@ -269,11 +269,11 @@ Sweep read_sweep(const std::string& file) {
   s.file = file;
   const toml::table root = parse_toml_file(file, "sweep file");
   for (const auto& [k, v] : root)
-    if (k != "base" && k != "axes" && k != "random_obstacles")
+    if (k != "base" && k != "axes" && k != "random_obstacles" && k != "expect")
       fail(file, k.source().begin.line ? k.source() : v.source(), std::string(k.str()),
            "unknown key at the top level; did you mean '" +
-               nearest_valid_name(std::string(k.str()), {"base", "axes", "random_obstacles"}) +
-               "'? (valid keys: base, axes, random_obstacles)");
+               nearest_valid_name(std::string(k.str()), {"base", "axes", "random_obstacles", "expect"}) +
+               "'? (valid keys: base, axes, random_obstacles, expect)");
   const toml::node* base = root.get("base");
   if (!base || !base->is_string())
     fail(file, base ? base->source() : toml::source_region{}, "base",
@@ -284,6 +284,13 @@ Sweep read_sweep(const std::string& file) {
     fail(file, base->source(), "base", "the scene file " + s.base_path + " does not exist");
   s.base_scene = load_scene(s.base_path);  // the base must be valid on its own
   s.base = parse_toml_file(s.base_path, "scene file");
+  // The base scene's [expect] describes that scene, not the swept ones: a
+  // sweep's runs are checked against the sweep's own [expect], if it has one.
+  s.base.erase("expect");
+  if (const toml::node* e = root.get("expect")) {
+    if (!e->is_table()) fail(file, e->source(), "expect", "expected a table (as a scene's [expect])");
+    s.base.insert_or_assign("expect", *e->as_table());
+  }
 
   if (const toml::node* a = root.get("axes")) {
     const toml::table* t = a->as_table();

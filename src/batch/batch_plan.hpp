@@ -15,6 +15,8 @@
 //   area = { x = [1.0, 10.0], y = [1.0, 10.0] }  # default: the box spanned by start and goal
 //   seeds = [1, 2, 3]                    # an axis "random_obstacles.seed"; or fields = N (seeds
 //                                        # seed, seed + 1, ...), or seed = S (one field)
+//   [expect]                             # optional: checked on every run (the base's own
+//   outcome = "reached"                  # [expect] is dropped: it describes the base scene)
 // Axis keys may also address the random field ("random_obstacles.count").
 // The run list is the cartesian product of the axes; axes are taken in the
 // order of their keys (alphabetical, as TOML tables are unordered), the last
