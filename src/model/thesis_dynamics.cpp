@@ -11,33 +11,34 @@ namespace {
 // wheel-2 values for both).
 struct ThesisQ {
   double q1, q2, q3, q4, q5, q6, q7, q8, q9, q10, q11, q12, q13, q14, q16, q18, q26, q27, q28;
+  // Written with the six reciprocals the definitions share, so that a call
+  // costs six divisions instead of twenty (Block B runs twice per period).
   explicit ThesisQ(const TricycleParams& p) {
-    const double b_c = p.cm_to_front_m(), c = p.rear_axle_to_cm_m, l = p.track_width_m;
-    const double I = p.I_cm(), r1 = p.front_wheel_radius_m, r2 = p.rear_wheel_radius_m;
+    const double b_c = p.cm_to_front_m(), c = p.rear_axle_to_cm_m, half_l = 0.5 * p.track_width_m;
+    const double r1 = p.front_wheel_radius_m, r2 = p.rear_wheel_radius_m;
     const double mw1 = p.front_wheel_mass_kg, mw2 = p.rear_wheel_mass_kg;
     const double Iw1 = p.I_w1(), Iw2 = p.I_w2();
+    const double inv_I = 1.0 / p.I_cm();
+    const double inv_front = 1.0 / (Iw1 + mw1 * r1 * r1), inv_rear = 1.0 / (Iw2 + mw2 * r2 * r2);
     q1 = 1.0 / p.frame_mass_kg;
-    q2 = c * l / (2.0 * I);
-    q3 = (l / 2.0) * (l / 2.0) / I;
-    q4 = b_c * (l / 2.0) / I;
-    q5 = c * c / I;
+    q2 = c * half_l * inv_I;         // c l / (2 I_cm)
+    q3 = half_l * half_l * inv_I;    // (l/2)^2 / I_cm
+    q4 = b_c * half_l * inv_I;       // (b-c) (l/2) / I_cm
+    q5 = c * c * inv_I;
     q6 = q2;
-    q7 = r2 * r2 / (Iw2 + mw2 * r2 * r2);
+    q7 = r2 * r2 * inv_rear;
     q8 = q1 + q7;
-    q9 = c * b_c / I;
+    q9 = c * b_c * inv_I;
     q10 = q1 - q9;
-    q11 = b_c * (l / 2.0) / I;
-    q12 = b_c * b_c / I;
-    q13 = r1 * r1 / (Iw1 + mw1 * r1 * r1);
-    q14 = q13 / r1;
-    const double q15 = mw1 * r1 / (Iw1 + mw1 * r1 * r1);
-    q16 = Iw2 / (Iw2 + mw2 * r2 * r2);
-    const double q17 = mw2 * r2;
-    q18 = Iw1 / (Iw1 + mw1 * r1 * r1);
-    const double q19 = mw1 * r1;
-    q26 = q17 / r2;  // = m_w2
-    q27 = q19 / r1;  // = m_w1
-    q28 = q15 / q14; // = m_w1
+    q11 = q4;                        // (b-c) (l/2) / I_cm, printed twice
+    q12 = b_c * b_c * inv_I;
+    q13 = r1 * r1 * inv_front;
+    q14 = r1 * inv_front;            // q13 / r_w1
+    q16 = Iw2 * inv_rear;
+    q18 = Iw1 * inv_front;
+    q26 = mw2;                       // q17 / r_w2 = m_w2 r_w2 / r_w2
+    q27 = mw1;                       // q19 / r_w1
+    q28 = mw1;                       // q15 / q14 = (m_w1 r_w1 / D) / (r_w1 / D)
   }
 };
 }  // namespace
@@ -62,16 +63,43 @@ ThesisInverseDynamicsOutput thesis_inverse_dynamics(const TricycleParams& p, con
   Eigen::Matrix<double, 5, 1> rhs;
   rhs << m * in.accel_body_mps2.x(), m * in.accel_body_mps2.y(), -c * w2, r2 * omega2 * w + (l / 2.0) * w2, -c * w2;
 
+  // Rows 1 and 2 give F_x3 and F_y2 in terms of the others,
+  //   F_x3 = m a_x - cos F_x1 + sin F_y1 - F_x2,  F_y2 = (m a_y - sin F_x1 - cos F_y1) / 2,
+  // which leaves a 3x3 system in (F_x1, F_y1, F_x2), solved by Cramer's rule:
+  // the same solution as eliminating the 5x5 (INVDYN.C), at a fifth of the
+  // cost of a pivoted LU. Singular, or so ill-conditioned that the forces
+  // lose more than ten of sixteen digits (the system tends to singular as
+  // c -> 0 or I_cm -> inf, where the solve returned torques of 1e9 N m that
+  // looked like data): |det| of the reduced system against the product of
+  // the norms of rows 3-5 as printed (Hadamard's bound; measured against the
+  // printed rows so that cancellation in the elimination counts too) below
+  // 1e-10. For the shipped robot it is >= 0.35 over every delta.
   ThesisInverseDynamicsOutput out;
-  const Eigen::FullPivLU<Eigen::Matrix<double, 5, 5>> lu(A);
-  // Singular, or so ill-conditioned that the forces lose more than ten of
-  // sixteen digits: the matrix tends to singular as c -> 0 or I_cm -> inf (row 4
-  // becomes q1 times row 2), where the solve returned torques of 1e9 N m that
-  // looked like data. The shipped robot's reciprocal condition is >= 0.047
-  // over every delta; a 0.01 kg frame still gives 5e-7.
-  constexpr double kMinReciprocalCondition = 1e-10;
-  if (!lu.isInvertible() || !(lu.rcond() >= kMinReciprocalCondition)) return out;  // solved = false
-  const Eigen::Matrix<double, 5, 1> f = lu.solve(rhs);
+  Eigen::Matrix3d R3;
+  Eigen::Vector3d r3;
+  for (int row = 2; row < 5; ++row) {
+    const double y2 = A(row, 3) / 2.0, x3 = A(row, 4);  // coefficients of the eliminated F_y2, F_x3
+    R3(row - 2, 0) = A(row, 0) - y2 * s - x3 * co;
+    R3(row - 2, 1) = A(row, 1) - y2 * co + x3 * s;
+    R3(row - 2, 2) = A(row, 2) - x3;
+    r3(row - 2) = rhs(row) - y2 * rhs(1) - x3 * rhs(0);
+  }
+  const double det = R3.determinant();
+  const double row_norms = A.row(2).norm() * A.row(3).norm() * A.row(4).norm();  // rows before elimination
+  constexpr double kMinHadamardRatio = 1e-10;
+  if (!(std::abs(det) >= kMinHadamardRatio * row_norms)) return out;  // solved = false
+  Eigen::Vector3d x;
+  for (int k = 0; k < 3; ++k) {
+    Eigen::Matrix3d Rk = R3;
+    Rk.col(k) = r3;
+    x(k) = Rk.determinant() / det;
+  }
+  Eigen::Matrix<double, 5, 1> f;
+  f(0) = x(0);
+  f(1) = x(1);
+  f(2) = x(2);
+  f(3) = (rhs(1) - s * x(0) - co * x(1)) / 2.0;
+  f(4) = rhs(0) - co * x(0) + s * x(1) - x(2);
   const double Fx1 = f(0), Fy1 = f(1), Fx2 = f(2), Fy2 = f(3), Fx3 = f(4), Fy3 = Fy2;  // eq. 3.55
   out.solved = f.allFinite();
 

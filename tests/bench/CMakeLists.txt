@@ -2,7 +2,7 @@ find_package(benchmark REQUIRED)
 
 # Exact analytic plant and reference dynamics: cost per control period and per evaluation.
 add_executable(trike_bench_model model_bench.cpp)
-target_link_libraries(trike_bench_model PRIVATE trike_model benchmark::benchmark trike_warnings)
+target_link_libraries(trike_bench_model PRIVATE trike_controller benchmark::benchmark trike_warnings)
 
 # Bullet plant: bare physics step vs closed loop, cost per ray.
 add_executable(trike_bench_bullet bullet_bench.cpp)

@@ -2,6 +2,10 @@
 // dynamics per evaluation (one RK4 substep = 4 evaluations).
 
 #include <benchmark/benchmark.h>
+#include <vector>
+#include <memory>
+#include "controller/thesis_controller.hpp"
+#include "model/thesis_plant.hpp"
 
 #include <cmath>
 
@@ -73,6 +77,37 @@ void BM_ThesisBlockB(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ThesisBlockB);
+
+// One period of the thesis loop with its controller, as the runner drives
+// it (Fig. 5.1b: realistic servo, no obstacle): controller.update (impedance,
+// Block A, Block B) plus ThesisPlant::advance (servo, Block B, Block C,
+// forkin). Appendix D's own loop, compiled as printed in single precision,
+// takes about 190 ns per step on these machines; the run restarts at the
+// goal so that every iteration is a moving robot.
+void BM_ThesisLoopStep(benchmark::State& state) {
+  const TricycleParams p;
+  SteeringServoParams servo;
+  servo.stiffness_Nm_per_rad = 0.5;
+  ControllerParams cp;
+  cp.attraction.stiffness_N_per_m = 1.5;
+  cp.attraction.damping_Ns_per_m = 2.0 * std::sqrt(1.5 * 20.0);
+  const std::vector<SensedPoint> no_obstacles;
+  auto plant = std::make_unique<ThesisPlant>(p, servo, ThesisLoopOptions{}, Vec2(1.0, 1.0), 0.0);
+  ThesisController controller(p, cp);
+  int step = 0;
+  for (auto _ : state) {
+    const ControlOutput u = controller.update(plant->state(), no_obstacles);
+    benchmark::DoNotOptimize(plant->advance(u, 0.01));
+    if (++step == 6000) {  // 60 s: restart before the robot settles at D
+      state.PauseTiming();
+      plant = std::make_unique<ThesisPlant>(p, servo, ThesisLoopOptions{}, Vec2(1.0, 1.0), 0.0);
+      controller.reset();
+      step = 0;
+      state.ResumeTiming();
+    }
+  }
+}
+BENCHMARK(BM_ThesisLoopStep);
 
 }  // namespace
 }  // namespace trike
