@@ -34,6 +34,9 @@ ctest --test-dir "$TRIKE_BUILD_DIR" --output-on-failure -j "$(nproc)"
 echo "== bad-input table (tests/README.md) matches the binary's messages"
 python3 tools/bad_inputs.py --trike "$TRIKE_BUILD_DIR/src/cli/trike" --check
 
+echo "== regression set (every thesis scene on every plant, headings and random sweeps)"
+tools/regression.sh "$TRIKE_BUILD_DIR/src/cli/trike"
+
 if [ "$sanitize" = 0 ] && [ "${TRIKE_FUZZ_SECONDS:-20}" != 0 ]; then
   echo "== fuzzers (${TRIKE_FUZZ_SECONDS:-20} s each)"
   tools/fuzz.sh "${TRIKE_FUZZ_SECONDS:-20}"
