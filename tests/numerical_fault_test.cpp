@@ -105,8 +105,8 @@ TEST(BlockAStandstill, VanishingForwardSpeedWithSideSpeedSteersToNinetyDegreesFi
 // ---------------------------------------------------------- steering +-90 deg
 TEST(SteeringAtNinetyDegrees, BlockBStaysSolvedAndContinuous) {
   // At delta = +-pi/2 the front wheel rolls across the frame: eq. 3.56 stays
-  // regular (its reciprocal condition is >= 0.047 over every delta for the
-  // shipped robot), so tau_1 is finite and continuous through pi/2. 1e-6 N m:
+  // regular (|det| is >= 0.35 of Hadamard's bound over every delta for the
+  // shipped robot, src/model/thesis_dynamics.cpp), so tau_1 is finite and continuous through pi/2. 1e-6 N m:
   // the change of tau over 1e-9 rad, with |d tau / d delta| below 1e3 N m/rad.
   const TricycleParams p;
   for (double centre : {kPi / 2, -kPi / 2}) {
