@@ -21,6 +21,7 @@ tools/install-deps.sh
 if [ "$sanitize" = 1 ]; then
   export TRIKE_BUILD_DIR="$root/build-sanitize"
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
+  export LSAN_OPTIONS="suppressions=$root/tests/sanitizers/lsan.supp:print_suppressions=0"
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
   tools/build.sh -DTRIKE_SANITIZE=ON -DTRIKE_BUILD_BENCHMARKS=OFF
 else
