@@ -36,6 +36,9 @@ struct SensedPoint {
 Vec2 repulsive_force(const RepulsionParams& p, const Vec2& robot_position_m, const Vec2& robot_velocity_mps,
                      const SensedPoint& obstacle_point);
 
+// The sensed point with the smallest range (nullptr when there is none).
+const SensedPoint* nearest_point(const std::vector<SensedPoint>& points);
+
 // Total repulsive force from a set of sensed points: the nearest one only
 // (MULobskb.C) or the sum over all of them.
 Vec2 total_repulsive_force(const RepulsionParams& p, const Vec2& robot_position_m, const Vec2& robot_velocity_mps,

@@ -29,11 +29,9 @@ ControlOutput ThesisController::update(const PlanarState& measured, const std::v
   out.accel_cmd_world_mps2 = out.attraction_accel_world_mps2 + out.repulsion_accel_world_mps2;
   out.accel_cmd_body_mps2 = R.transpose() * out.accel_cmd_world_mps2;
 
-  if (!obstacle_points.empty()) {
+  if (const SensedPoint* nearest = nearest_point(obstacle_points)) {
     out.has_obstacle = true;
-    out.nearest_obstacle = obstacle_points.front();
-    for (const auto& pt : obstacle_points)
-      if (pt.range_m < out.nearest_obstacle.range_m) out.nearest_obstacle = pt;
+    out.nearest_obstacle = *nearest;
   }
 
   // Block A: steering command from the velocity.

@@ -6,7 +6,7 @@ target_link_libraries(trike_bench_model PRIVATE trike_controller benchmark::benc
 
 # Bullet plant: bare physics step vs closed loop, cost per ray.
 add_executable(trike_bench_bullet bullet_bench.cpp)
-target_link_libraries(trike_bench_bullet PRIVATE trike_bullet benchmark::benchmark trike_warnings)
+target_link_libraries(trike_bench_bullet PRIVATE trike_bullet trike_runner benchmark::benchmark trike_warnings)
 
 # Offscreen rendering: top and chase frames per second, 90 s run to MP4.
 add_executable(trike_bench_render render_bench.cpp)

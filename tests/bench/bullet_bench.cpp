@@ -14,6 +14,7 @@
 #include <numbers>
 #include <vector>
 
+#include "runner/plant_factory.hpp"
 #include "bullet_world/bullet_plant.hpp"
 #include "bullet_world/range_ring.hpp"
 #include "controller/thesis_controller.hpp"
@@ -42,15 +43,6 @@ Scene bench_scene() {
   return s;
 }
 
-ControllerParams controller_params(const Scene& s) {
-  ControllerParams p;
-  p.attraction = s.attraction;
-  p.repulsion = s.repulsion;
-  p.goal_m = s.goal_position_m;
-  p.control_period_s = s.control_period_s;
-  return p;
-}
-
 // The closed loop's commands over one run, recorded once (outside timing) so
 // that the bare benchmark drives the identical motion.
 const std::vector<Actuation>& recorded_commands() {
@@ -58,7 +50,7 @@ const std::vector<Actuation>& recorded_commands() {
     const Scene scene = bench_scene();
     BulletPlant plant(scene);
     auto ring = make_raycast_sensor(scene);
-    ThesisController controller(scene.robot, controller_params(scene));
+    ThesisController controller = make_controller(scene);
     std::vector<Actuation> out;
     for (int k = 0; k < kPeriodsPerRun; ++k) {
       const PlanarState s = plant.state();
@@ -110,7 +102,7 @@ void BM_BulletClosedLoop(benchmark::State& state) {
   const Scene scene = bench_scene();
   std::unique_ptr<BulletPlant> plant;
   std::unique_ptr<ObstacleSensor> ring = make_raycast_sensor(scene);
-  ThesisController controller(scene.robot, controller_params(scene));
+  ThesisController controller = make_controller(scene);
   const int substeps = static_cast<int>(std::lround(kControlPeriod_s / scene.bullet.physics_step_s));
   int periods = 0;
   for (auto _ : state) {
