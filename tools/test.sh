@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds, and runs trike's whole test suite.
-#   tools/test.sh             unit and integration tests (ctest), then the regression set
+#   tools/test.sh             unit and integration tests (ctest), then the regression sets
 #   tools/test.sh --sanitize  the same under AddressSanitizer + UndefinedBehaviorSanitizer
 #   Without --sanitize it also runs each libFuzzer harness for TRIKE_FUZZ_SECONDS (default 20; 0 skips).
 set -euo pipefail
@@ -35,7 +35,7 @@ ctest --test-dir "$TRIKE_BUILD_DIR" --output-on-failure -j "$(nproc)"
 echo "== bad-input table (tests/README.md) matches the binary's messages"
 python3 tools/bad_inputs.py --trike "$TRIKE_BUILD_DIR/src/cli/trike" --check
 
-echo "== regression set (every thesis scene on every plant, headings and random sweeps)"
+echo "== regression sets (tests/regression/*.set)"
 tools/regression.sh "$TRIKE_BUILD_DIR/src/cli/trike"
 
 if [ "$sanitize" = 0 ] && [ "${TRIKE_FUZZ_SECONDS:-20}" != 0 ]; then

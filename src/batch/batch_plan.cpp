@@ -383,11 +383,38 @@ Sweep read_sweep(const std::string& file) {
   return s;
 }
 
+// Removes from `table` every key whose value equals the one at the same path
+// in `defaults`; sub-tables are pruned recursively and dropped when empty.
+// Arrays (obstacles among them) are compared whole.
+void prune_defaults(toml::table& table, const toml::table& defaults) {
+  for (auto it = table.begin(); it != table.end();) {
+    const toml::node* fallback = defaults.get(it->first.str());
+    bool drop = false;
+    if (fallback) {
+      if (toml::table* sub = it->second.as_table(); sub && fallback->is_table()) {
+        prune_defaults(*sub, *fallback->as_table());
+        drop = sub->empty();
+      } else {
+        drop = toml::node_view<const toml::node>(it->second) == toml::node_view<const toml::node>(*fallback);
+      }
+    }
+    it = drop ? table.erase(it) : std::next(it);
+  }
+}
+
+// The run id's hash covers the resolved scene's keys that differ from their
+// defaults, so that a new key at its default leaves every existing id (and the
+// regression bounds keyed by it) unchanged; name and description are labels.
 std::string physics_hash(Scene scene) {
   scene.name.clear();
   scene.description.clear();
   scene.source_path.clear();
-  return fnv1a_hex(scene_to_toml(scene)).substr(0, 8);
+  toml::table keys = toml::parse(scene_to_toml(scene));
+  static const toml::table defaults = toml::parse(scene_to_toml(Scene{}));
+  prune_defaults(keys, defaults);
+  std::ostringstream text;
+  text << keys;
+  return fnv1a_hex(text.str()).substr(0, 8);
 }
 
 std::string replace_all(std::string text, const std::string& from, const std::string& to) {

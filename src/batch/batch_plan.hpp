@@ -28,9 +28,11 @@
 // resolved scene is invalid stays in the list with its error.
 //
 // Run ids: zero-padded index "-" 8 hex digits of a 64-bit FNV-1a hash of the
-// resolved scene's physics (its TOML without name, description and source),
-// e.g. "0007-3fa2c91b". The index makes ids sort in run order; the hash makes
-// an id name what was run.
+// resolved scene's physics (its TOML without name, description and source,
+// and without the keys that hold their default value), e.g. "0007-3fa2c91b".
+// The index makes ids sort in run order; the hash makes an id name what was
+// run. Leaving defaults out means that a new scene key, at its default, moves
+// no existing id, nor the regression bounds keyed by them.
 
 #include <optional>
 #include <string>
