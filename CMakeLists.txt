@@ -60,6 +60,7 @@ add_subdirectory(bullet_world)
 add_subdirectory(src/render)
 add_subdirectory(src/runner)
 add_subdirectory(src/batch)
+add_subdirectory(src/export)
 add_subdirectory(src/cli)
 
 if(TRIKE_BUILD_TESTS)

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cli/compare_command.hpp"
+#include "cli/export_command.hpp"
 #include "cli/render_command.hpp"
 #include "cli/batch_command.hpp"
 #include "cli/replay_command.hpp"
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
   add_batch_command(app);
   add_render_command(app);
   add_compare_command(app);
+  add_export_command(app);
 
   // A misspelt subcommand would otherwise get CLI11's "A subcommand is required".
   std::vector<std::string> names;

@@ -1,0 +1,89 @@
+#include "cli/export_command.hpp"
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+#include "export/mjcf_export.hpp"
+#include "export/urdf_export.hpp"
+#include "recording/text_format.hpp"
+#include "scene/input_error.hpp"
+#include "scene/scene_loader.hpp"
+
+namespace trike::cli {
+
+namespace {
+struct ExportOptionsCli {
+  std::string scene_path;
+  std::string format;
+  std::string out;
+};
+
+// --out FILE must name a file (not a directory) in a directory that exists.
+void check_output_file(const std::string& path) {
+  namespace fs = std::filesystem;
+  if (path.empty()) throw InputError("--out: expected a file path, got an empty string");
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw InputError("--out: " + path + " is a directory; expected a file");
+  if (fs::exists(path, ec) && !fs::is_regular_file(path, ec))
+    throw InputError("--out: " + path + " exists and is not a regular file");
+  const fs::path parent = fs::path(path).parent_path();
+  if (!parent.empty() && !fs::is_directory(parent, ec))
+    throw InputError("--out: " + path + ": the directory " + parent.string() + " does not exist");
+}
+
+// The URDF of the obstacles goes beside the robot's: robot.urdf -> robot_obstacles.urdf.
+std::string obstacles_path(const std::string& robot_path) {
+  std::string stem = robot_path;
+  const std::string ext = ".urdf";
+  if (stem.size() > ext.size() && stem.compare(stem.size() - ext.size(), ext.size(), ext) == 0)
+    stem.resize(stem.size() - ext.size());
+  return stem + "_obstacles.urdf";
+}
+
+void export_scene(const ExportOptionsCli& o) {
+  // Everything that can be wrong with the input is checked before a file is written.
+  const Scene scene = load_scene(o.scene_path);
+  std::vector<std::pair<std::string, std::string>> files;  // path, content
+  std::string what;
+  if (o.format == "mjcf") {
+    files.emplace_back(o.out, export_mjcf(scene));
+    what = "MJCF of the tricycle, the ground and " + std::to_string(scene.obstacles.size()) + " obstacles";
+  } else {
+    files.emplace_back(o.out, export_urdf_robot(scene));
+    what = "URDF of the tricycle";
+    if (!scene.obstacles.empty()) {
+      files.emplace_back(obstacles_path(o.out), export_urdf_obstacles(scene));
+      what += "; " + files.back().first + ": URDF of " + std::to_string(scene.obstacles.size()) + " obstacles";
+    }
+  }
+  for (const auto& [path, content] : files) check_output_file(path);
+  for (const auto& [path, content] : files) {
+    try {
+      write_file_atomically(path, content);
+    } catch (const std::runtime_error& e) {
+      throw InputError(std::string("--out: ") + e.what());
+    }
+  }
+  std::cout << "wrote " << o.out << ": " << what << std::endl;
+}
+}  // namespace
+
+void add_export_command(CLI::App& app) {
+  auto options = std::make_shared<ExportOptionsCli>();
+  CLI::App* cmd = app.add_subcommand(
+      "export",
+      "Write the scene's tricycle ([robot] parameters, the 3-D choices of [bullet]) for other simulators:\n"
+      "URDF (ROS, Gazebo, PyBullet; the obstacles go to FILE_obstacles.urdf beside it, FILE without .urdf)\n"
+      "or MJCF (MuJoCo: robot, ground and obstacles in one file). src/export/README.md says what is in them.\n"
+      "Exit 0 when written, 2 on bad input.");
+  cmd->add_option("scene", options->scene_path, "scene file (TOML, keys in scenes/README.md)")->required();
+  cmd->add_option("--format", options->format, "urdf or mjcf")->required()->check(CLI::IsMember({"urdf", "mjcf"}));
+  cmd->add_option("--out", options->out, "output file (its directory must exist)")->required();
+  cmd->callback([options] { export_scene(*options); });
+}
+
+}  // namespace trike::cli
