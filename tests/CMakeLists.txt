@@ -18,9 +18,6 @@ trike_add_test(model_test SOURCES model_test.cpp LIBS trike_model)
 trike_add_test(controller_test SOURCES controller_test.cpp LIBS trike_controller)
 trike_add_test(thesis_loop_test SOURCES thesis_loop_test.cpp LIBS trike_controller)
 
-if(TRIKE_BUILD_BENCHMARKS)
-  add_subdirectory(bench)
-endif()
 trike_add_test(bullet_test SOURCES bullet_test.cpp LIBS trike_bullet)
 trike_add_test(bullet_ray_test SOURCES bullet_ray_test.cpp LIBS trike_bullet)
 trike_add_test(reference_dynamics_test SOURCES reference_dynamics_test.cpp LIBS trike_model)
@@ -43,3 +40,43 @@ target_compile_definitions(bad_input_test PRIVATE TRIKE_EXECUTABLE="$<TARGET_FIL
 add_dependencies(bad_input_test trike)
 trike_add_test(numerical_fault_test SOURCES numerical_fault_test.cpp LIBS trike_runner)
 trike_add_test(thesis_scenes_test SOURCES thesis_scenes_test.cpp LIBS trike_runner trike_scene)
+trike_add_test(export_test SOURCES export_test.cpp LIBS trike_export trike_bullet trike_scene)
+
+# Every scene exported by the binary and read by an independent reader:
+# check_urdf (Debian's liburdfdom-tools) for the URDF, MuJoCo for the MJCF
+# (below). A reader absent at configure time makes the test "Skipped", with
+# the reason in its output.
+find_program(TRIKE_CHECK_URDF check_urdf)
+if(NOT TRIKE_CHECK_URDF)
+  message(WARNING "check_urdf (liburdfdom-tools) not found: the URDF check is skipped (tools/install-deps.sh installs it)")
+  set(TRIKE_CHECK_URDF "")
+endif()
+add_test(NAME export_urdf_check_urdf
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/export_check.sh urdf $<TARGET_FILE:trike> "${TRIKE_CHECK_URDF}")
+set_tests_properties(export_urdf_check_urdf PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+
+# MuJoCo (libmujoco-dev) is a test-only dependency: the exported MJCF is
+# loaded and driven there. Without it the checks are a skipped test that
+# says why, never a silent pass. Found by header and library rather than by
+# Debian's mujocoConfig.cmake, whose target names a libqhull_r include
+# directory that libmujoco-dev does not install.
+find_path(TRIKE_MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+find_library(TRIKE_MUJOCO_LIBRARY mujoco)
+if(TRIKE_MUJOCO_INCLUDE_DIR AND TRIKE_MUJOCO_LIBRARY)
+  file(STRINGS "${TRIKE_MUJOCO_INCLUDE_DIR}/mujoco/mujoco.h" mujoco_version_line REGEX "#define mjVERSION_HEADER")
+  string(REGEX MATCH "[0-9]+" TRIKE_MUJOCO_VERSION "${mujoco_version_line}")
+  add_library(trike_mujoco_lib INTERFACE)
+  target_include_directories(trike_mujoco_lib SYSTEM INTERFACE ${TRIKE_MUJOCO_INCLUDE_DIR})
+  target_link_libraries(trike_mujoco_lib INTERFACE ${TRIKE_MUJOCO_LIBRARY})
+  message(STATUS "MuJoCo (header version ${TRIKE_MUJOCO_VERSION}) found: building the MuJoCo cross-checks (tests/mujoco)")
+  add_subdirectory(mujoco)
+else()
+  message(WARNING "MuJoCo (libmujoco-dev) not found: the MuJoCo cross-checks are skipped (tools/install-deps.sh installs it)")
+  add_test(NAME mujoco_cross_checks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/export_check.sh mjcf $<TARGET_FILE:trike> "")
+  set_tests_properties(mujoco_cross_checks PROPERTIES SKIP_RETURN_CODE 77)
+endif()
+
+# After MuJoCo's detection: the Bullet benchmark steps the exported MJCF too.
+if(TRIKE_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

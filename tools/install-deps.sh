@@ -15,6 +15,8 @@ packages=(
   nlohmann-json3-dev     # JSON outputs
   libgtest-dev libgmock-dev  # unit tests
   libbenchmark-dev       # benchmarks
+  liburdfdom-tools       # check_urdf: the exported URDF is checked in the tests
+  libmujoco-dev          # MuJoCo: the exported MJCF is loaded and driven in the tests (test-only)
   libpng-dev libstb-dev  # PNG output, glyph rasterisation
   fonts-dejavu-core      # font for figure labels
   ffmpeg                 # MP4/GIF encoding, ffprobe in tests

@@ -4,9 +4,15 @@ find_package(benchmark REQUIRED)
 add_executable(trike_bench_model model_bench.cpp)
 target_link_libraries(trike_bench_model PRIVATE trike_controller benchmark::benchmark trike_warnings)
 
-# Bullet plant: bare physics step vs closed loop, cost per ray.
+# Bullet plant: bare physics step vs closed loop, cost per ray; and one
+# MuJoCo step of the exported MJCF beside Bullet's (skipped, saying why,
+# when MuJoCo was not found).
 add_executable(trike_bench_bullet bullet_bench.cpp)
 target_link_libraries(trike_bench_bullet PRIVATE trike_bullet trike_runner benchmark::benchmark trike_warnings)
+if(TARGET trike_mujoco_support)
+  target_link_libraries(trike_bench_bullet PRIVATE trike_mujoco_support)
+  target_compile_definitions(trike_bench_bullet PRIVATE TRIKE_HAVE_MUJOCO=1)
+endif()
 
 # Offscreen rendering: top and chase frames per second, 90 s run to MP4.
 add_executable(trike_bench_render render_bench.cpp)

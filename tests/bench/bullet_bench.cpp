@@ -1,7 +1,9 @@
 // Cost of the Bullet plant: a bare physics step of the world beside the
 // closed loop (range ring and thesis controller every control period, the
 // plant's contact readout every physics step), and the cost per ray of the
-// ring's exact caster and of Bullet's filtered rayTest.
+// ring's exact caster and of Bullet's filtered rayTest. Beside the bare
+// Bullet step, one MuJoCo step (mj_step) of the same scene exported as MJCF
+// (src/export/), along the same motion.
 //
 // Scene: four obstacles near the way to the goal; the tricycle drives there
 // under the controller (closed loop) or replays the closed loop's recorded
@@ -18,6 +20,10 @@
 #include "bullet_world/bullet_plant.hpp"
 #include "bullet_world/range_ring.hpp"
 #include "controller/thesis_controller.hpp"
+#ifdef TRIKE_HAVE_MUJOCO
+#include "export/mjcf_export.hpp"
+#include "mujoco_tricycle.hpp"
+#endif
 
 namespace trike {
 namespace {
@@ -95,6 +101,57 @@ void BM_BulletBareStep(benchmark::State& state) {
                                                                              benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_BulletBareStep);
+
+// One MuJoCo physics step of the bench scene exported as MJCF (its four
+// obstacles static cylinders, the wheels one sphere each, so three wheel
+// contacts), along the same motion as BM_BulletBareStep at the same 1 ms
+// step: per step the drive torque and the ideal servo's ramped set point
+// into ctrl, then mj_step; no readout. Counters: contacts and main-solver
+// iterations per step (MuJoCo stops at its tolerance; Bullet runs 50).
+void BM_MujocoStep(benchmark::State& state) {
+#ifdef TRIKE_HAVE_MUJOCO
+  const Scene scene = bench_scene();
+  const std::string mjcf = export_mjcf(scene);
+  const std::vector<Actuation>& commands = recorded_commands();
+  const int substeps = static_cast<int>(std::lround(kControlPeriod_s / scene.bullet.physics_step_s));
+  std::unique_ptr<MujocoTricycle> mj;
+  int drive = -1, servo = -1;
+  long long step = 0, contacts = 0, solver_iterations = 0;
+  const long long steps_per_run = static_cast<long long>(commands.size()) * substeps;
+  for (auto _ : state) {
+    const long long in_run = step % steps_per_run;
+    if (in_run == 0) {
+      state.PauseTiming();
+      mj = std::make_unique<MujocoTricycle>(mjcf, scene.steering.mode);
+      drive = mj_name2id(&mj->model(), mjOBJ_ACTUATOR, "drive");
+      servo = mj_name2id(&mj->model(), mjOBJ_ACTUATOR, "steering_servo");
+      state.ResumeTiming();
+    }
+    const size_t period = static_cast<size_t>(in_run / substeps);
+    const int sub = static_cast<int>(in_run % substeps);
+    const double from = period == 0 ? 0.0 : commands[period - 1].steer_cmd_rad;
+    const double to = from + std::remainder(commands[period].steer_cmd_rad - from, 2.0 * std::numbers::pi);
+    mjData& d = mj->data();
+    d.ctrl[servo] = from + (to - from) * (sub + 1) / substeps;
+    d.ctrl[drive] = commands[period].drive_torque_Nm;
+    mj_step(&mj->model(), &d);
+    contacts += d.ncon;
+    solver_iterations += d.solver_iter;
+    ++step;
+  }
+  state.counters["us_per_physics_step"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * 1e-6, benchmark::Counter::kIsRate |
+                                                                             benchmark::Counter::kInvert);
+  state.counters["contacts_per_step"] = static_cast<double>(contacts) / static_cast<double>(state.iterations());
+  state.counters["solver_iterations_per_step"] =
+      static_cast<double>(solver_iterations) / static_cast<double>(state.iterations());
+#else
+  state.SkipWithError("built without MuJoCo: libmujoco-dev was not found at configure time");
+  for (auto _ : state) {
+  }
+#endif
+}
+BENCHMARK(BM_MujocoStep);
 
 // Closed loop: per control period the ring (24 rays), the controller, and
 // plant.advance (10 physics steps with torques, servo and contact readout).
