@@ -22,7 +22,9 @@ struct ExportOptionsCli {
   std::string out;
 };
 
-// --out FILE must name a file (not a directory) in a directory that exists.
+// --out FILE must name a file (not a directory) whose nearest existing
+// ancestor is a directory; missing directories are created, as `trike run`
+// creates its --out.
 void check_output_file(const std::string& path) {
   namespace fs = std::filesystem;
   if (path.empty()) throw InputError("--out: expected a file path, got an empty string");
@@ -30,9 +32,11 @@ void check_output_file(const std::string& path) {
   if (fs::is_directory(path, ec)) throw InputError("--out: " + path + " is a directory; expected a file");
   if (fs::exists(path, ec) && !fs::is_regular_file(path, ec))
     throw InputError("--out: " + path + " exists and is not a regular file");
-  const fs::path parent = fs::path(path).parent_path();
-  if (!parent.empty() && !fs::is_directory(parent, ec))
-    throw InputError("--out: " + path + ": the directory " + parent.string() + " does not exist");
+  for (fs::path up = fs::path(path).parent_path(); !up.empty(); up = up.parent_path()) {
+    if (!fs::exists(up, ec)) continue;
+    if (!fs::is_directory(up, ec)) throw InputError("--out: " + path + ": " + up.string() + " is not a directory");
+    break;
+  }
 }
 
 // The URDF of the obstacles goes beside the robot's: robot.urdf -> robot_obstacles.urdf.
@@ -44,6 +48,8 @@ std::string obstacles_path(const std::string& robot_path) {
   return stem + "_obstacles.urdf";
 }
 
+std::string obstacles_phrase(size_t n) { return std::to_string(n) + (n == 1 ? " obstacle" : " obstacles"); }
+
 void export_scene(const ExportOptionsCli& o) {
   // Everything that can be wrong with the input is checked before a file is written.
   const Scene scene = load_scene(o.scene_path);
@@ -51,19 +57,23 @@ void export_scene(const ExportOptionsCli& o) {
   std::string what;
   if (o.format == "mjcf") {
     files.emplace_back(o.out, export_mjcf(scene));
-    what = "MJCF of the tricycle, the ground and " + std::to_string(scene.obstacles.size()) + " obstacles";
+    what = "MJCF of the tricycle, the ground and " + obstacles_phrase(scene.obstacles.size());
   } else {
     files.emplace_back(o.out, export_urdf_robot(scene));
     what = "URDF of the tricycle";
     if (!scene.obstacles.empty()) {
       files.emplace_back(obstacles_path(o.out), export_urdf_obstacles(scene));
-      what += "; " + files.back().first + ": URDF of " + std::to_string(scene.obstacles.size()) + " obstacles";
+      what += "; " + files.back().first + ": URDF of " + obstacles_phrase(scene.obstacles.size());
     }
   }
   for (const auto& [path, content] : files) check_output_file(path);
   for (const auto& [path, content] : files) {
     try {
+      const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+      if (!parent.empty()) std::filesystem::create_directories(parent);
       write_file_atomically(path, content);
+    } catch (const std::filesystem::filesystem_error& e) {
+      throw InputError(std::string("--out: ") + e.what());
     } catch (const std::runtime_error& e) {
       throw InputError(std::string("--out: ") + e.what());
     }
@@ -82,7 +92,7 @@ void add_export_command(CLI::App& app) {
       "Exit 0 when written, 2 on bad input.");
   cmd->add_option("scene", options->scene_path, "scene file (TOML, keys in scenes/README.md)")->required();
   cmd->add_option("--format", options->format, "urdf or mjcf")->required()->check(CLI::IsMember({"urdf", "mjcf"}));
-  cmd->add_option("--out", options->out, "output file (its directory must exist)")->required();
+  cmd->add_option("--out", options->out, "output file (missing directories are created)")->required();
   cmd->callback([options] { export_scene(*options); });
 }
 

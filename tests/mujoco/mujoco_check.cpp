@@ -132,6 +132,7 @@ int main(int argc, char** argv) {
            {"y_m", r.final_state.position_m.y()},
            {"heading_rad", r.final_state.heading_rad},
            {"speed_mps", r.final_speed_mps},
+           {"speed_at_second_row_mps", r.speed_at_second_row_mps},
            {"turn_radius_m", finite_or_null(r.turn_radius_m)},
            {"max_lateral_slip_mps", r.max_lateral_slip_mps},
            {"max_rolling_slip_mps", r.max_rolling_slip_mps},

@@ -64,6 +64,8 @@ RollingRun run_rolling_check(const std::string& plant, const Scene& scene, const
   const int periods = static_cast<int>(std::lround(kRollingCheckDuration_s / dt));
   RollingRun run;
   run.plant = plant;
+  const int second_row_period =
+      commands.rows().size() > 1 ? static_cast<int>(std::lround(commands.rows()[1].t_s / dt)) : -1;
   auto track_slip = [&run](const Vec2& slip, bool last) {
     run.max_rolling_slip_mps = std::max(run.max_rolling_slip_mps, std::abs(slip.x()));
     run.max_lateral_slip_mps = std::max(run.max_lateral_slip_mps, std::abs(slip.y()));
@@ -77,6 +79,7 @@ RollingRun run_rolling_check(const std::string& plant, const Scene& scene, const
     const double z0 = mj.frame_height_m();
     for (int k = 0; k < periods; ++k) {
       mj.advance(commands.at(k * dt), dt);
+      if (k + 1 == second_row_period) run.speed_at_second_row_mps = mj.state().velocity_mps.norm();
       for (int w = 0; w < 3; ++w) track_slip(mj.contact_slip_mps(w), k + 1 == periods);
     }
     run.final_state = mj.state();
@@ -89,6 +92,7 @@ RollingRun run_rolling_check(const std::string& plant, const Scene& scene, const
       ControlOutput c;
       c.actuation = commands.at(k * dt);
       bullet.advance(c, dt);
+      if (k + 1 == second_row_period) run.speed_at_second_row_mps = bullet.state().velocity_mps.norm();
       for (int w = 0; w < 3; ++w) track_slip(bullet.tricycle().contact_slip_mps(w), k + 1 == periods);
     }
     run.final_state = bullet.state();
@@ -100,6 +104,7 @@ RollingRun run_rolling_check(const std::string& plant, const Scene& scene, const
       ControlOutput c;
       c.actuation = commands.at(k * dt);
       exact->advance(c, dt);
+      if (k + 1 == second_row_period) run.speed_at_second_row_mps = exact->state().velocity_mps.norm();
     }
     run.final_state = exact->state();
   } else {

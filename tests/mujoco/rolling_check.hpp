@@ -45,6 +45,8 @@ struct RollingRun {
   std::string plant;                    // "exact", "bullet", "mujoco"
   PlanarState final_state;              // at kRollingCheckDuration_s
   double final_speed_mps = 0.0;         // |CM velocity| at the end
+  double speed_at_second_row_mps = 0.0; // |CM velocity| when the command file's second row starts (turns:
+                                        // after steering at rest); 0 for a one-row file
   double turn_radius_m = 0.0;           // rear-axle midpoint speed / |yaw rate| at the end (inf when straight)
   // Wheel slip (engines; zero on the exact plant), sampled at the end of
   // every control period: velocity of each wheel's material point at its
