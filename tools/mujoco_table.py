@@ -22,7 +22,7 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 SCENARIOS = [("straight", "straight, 0.5 N m from rest"), ("turn", "turn, δ = 0.2 rad, ideal servo"),
              ("turn_realistic", "turn, δ = 0.2 rad, realistic servo")]
 MUJOCO_DEFAULTS = ["timeconst_in_steps=20", "solimp_dmin=0.9", "solimp_dmax=0.95"]
-# (label, --contact settings, physics step or None)
+# (label, --contact settings, physics step or None[, wheel shape])
 STUDY = [
     ("MuJoCo's defaults: solref (0.02 s, 1), solimp (0.9, 0.95, 0.001)", MUJOCO_DEFAULTS, None),
     ("MuJoCo's defaults, noslip_iterations 10", MUJOCO_DEFAULTS + ["noslip_iterations=10"], None),
@@ -35,11 +35,14 @@ STUDY = [
     ("trike's, RK4 integrator", ["integrator=RK4"], None),
     ("trike's, physics step 0.5 ms", [], 0.0005),
     ("trike's, physics step 2 ms", [], 0.002),
+    ("trike's, cylinder wheel colliders (`wheel_shape = \"cylinder\"`)", [], None, "cylinder"),
 ]
 
 
-def run(check, plants, contact=(), step=None):
+def run(check, plants, contact=(), step=None, wheel_shape=None):
     args = [check, "--plants", plants]
+    if wheel_shape:
+        args += ["--wheel-shape", wheel_shape]
     for kv in contact:
         args += ["--contact", kv]
     if step:
@@ -125,8 +128,10 @@ def contact_table(check, chosen):
         "| rolling slip (m/s) |",
         "|---|---:|---:|---:|---:|---:|---:|---|---:|",
     ]
-    for label, contact, step in STUDY:
-        data = chosen if not contact and step is None else run(check, "exact,mujoco", contact, step)
+    for label, contact, step, *shape in STUDY:
+        wheel_shape = shape[0] if shape else None
+        default = not contact and step is None and wheel_shape is None
+        data = chosen if default else run(check, "exact,mujoco", contact, step, wheel_shape)
         lines.append(study_row(label, data))
     lines.append(study_row("trike's Bullet plant, for comparison (1 ms, 50 iterations)", chosen_bullet(chosen)))
     return "\n".join(lines)

@@ -2,6 +2,7 @@
 // plant, Bullet and MuJoCo, printed as JSON for tools/mujoco_table.py.
 //
 //   trike_mujoco_check [--contact KEY=VALUE ...] [--plants exact,bullet,mujoco] [--physics-step SECONDS]
+//                      [--wheel-shape sphere|cylinder]
 //   trike_mujoco_check --load FILE.xml OBSTACLES
 //
 // --load compiles an MJCF written by `trike export` (tests/export_check.sh):
@@ -87,6 +88,7 @@ int main(int argc, char** argv) {
   storage.reserve(static_cast<size_t>(argc));
   std::vector<std::string> plants = {"exact", "bullet", "mujoco"};
   double physics_step_s = 0.0;
+  trike::WheelShape wheel_shape = trike::WheelShape::Sphere;
   if (argc == 4 && std::string(argv[1]) == "--load") return load_check(argv[2], std::stoi(argv[3]));
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -104,9 +106,11 @@ int main(int argc, char** argv) {
       for (std::string p; std::getline(list, p, ',');) plants.push_back(p);
     } else if (arg == "--physics-step" && i + 1 < argc) {
       physics_step_s = std::stod(argv[++i]);
+    } else if (arg == "--wheel-shape" && i + 1 < argc) {
+      wheel_shape = std::string(argv[++i]) == "cylinder" ? trike::WheelShape::Cylinder : trike::WheelShape::Sphere;
     } else {
       std::cerr << "usage: trike_mujoco_check [--contact KEY=VALUE ...] [--plants exact,bullet,mujoco] "
-                   "[--physics-step SECONDS]\n";
+                   "[--physics-step SECONDS] [--wheel-shape sphere|cylinder]\n";
       return 2;
     }
   }
@@ -120,7 +124,8 @@ int main(int argc, char** argv) {
                     {"noslip_iterations", contact.noslip_iterations}, {"integrator", contact.integrator},
                     {"solver_iterations", contact.solver_iterations}, {"solver_tolerance", contact.solver_tolerance}};
   for (const trike::RollingScenario& scenario : trike::rolling_scenarios()) {
-    const trike::Scene scene = trike::rolling_check_scene(scenario, physics_step_s);
+    trike::Scene scene = trike::rolling_check_scene(scenario, physics_step_s);
+    scene.bullet.wheel_shape = wheel_shape;
     nlohmann::json& s = out["scenarios"][scenario.name];
     s["physics_step_s"] = scene.bullet.physics_step_s;
     if (scenario.steer_rad != 0.0)
