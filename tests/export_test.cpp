@@ -47,6 +47,7 @@ TEST(ExportBodies, ConstantsAreBulletsOwn) {
   EXPECT_EQ(kExportForkMass_kg, kForkMass_kg);
   EXPECT_EQ(kExportForkInertia_kgm2, kForkInertia_kgm2);
   EXPECT_EQ(kExportWheelWidth_m, kWheelWidth_m);
+  EXPECT_EQ(kExportGravity_mps2, kGravity_mps2);
 }
 
 TEST(ExportBodies, EqualTheBulletMultibodyOfTheSameScene) {

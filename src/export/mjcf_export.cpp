@@ -78,7 +78,7 @@ std::string export_mjcf(const Scene& scene, const MjcfContact& contact) {
     << "), noslip_iterations " << contact.noslip_iterations << ". -->\n";
   o << "<mujoco" << attr("model", "trike") << ">\n"
     << "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
-    << "  <option" << attr("timestep", h_step) << attr("gravity", Eigen::Vector3d(0, 0, -9.81))
+    << "  <option" << attr("timestep", h_step) << attr("gravity", Eigen::Vector3d(0, 0, -kExportGravity_mps2))
     << attr("integrator", contact.integrator) << attr("cone", contact.cone) << attr("impratio", contact.impratio)
     << attr("iterations", num(contact.solver_iterations)) << attr("tolerance", contact.solver_tolerance)
     << attr("noslip_iterations", num(contact.noslip_iterations)) << "/>\n"

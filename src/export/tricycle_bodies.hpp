@@ -39,6 +39,7 @@ constexpr double kExportFrameBoxHeight_m = 0.1;    // frame box: roll/pitch iner
 constexpr double kExportForkMass_kg = 1e-4;        // token fork mass (5e-6 of the vehicle's)
 constexpr double kExportForkInertia_kgm2 = 1e-9;   // token fork inertia (1e-6 of J_w1)
 constexpr double kExportWheelWidth_m = 0.03;       // wheel cylinders (visual; collider when wheel_shape = cylinder)
+constexpr double kExportGravity_mps2 = 9.81;       // standard gravity, along -z (MJCF)
 
 // Mass and inertia of one body about its CM, principal axes along the body's
 // own axes (every body of the tricycle is symmetric about them).
