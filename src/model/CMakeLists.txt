@@ -4,6 +4,7 @@ add_library(trike_model
   thesis_dynamics.cpp
   thesis_plant.cpp
   reference_dynamics.cpp
+  feasible_accel.cpp
   exact_plant.cpp
 )
 target_include_directories(trike_model PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
