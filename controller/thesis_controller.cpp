@@ -1,7 +1,10 @@
 #include "controller/thesis_controller.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
+#include "model/feasible_accel.hpp"
 #include "model/numerical_fault.hpp"
 
 namespace trike {
@@ -11,14 +14,44 @@ ThesisController::ThesisController(const TricycleParams& robot, const Controller
 
 void ThesisController::reset() { previous_accel_body_mps2_ = Vec2::Zero(); }
 
+namespace {
+
+void require_solved(const ThesisInverseDynamicsOutput& block_b, double steer_rad) {
+  // An unsolved Block B leaves tau_1 = 0: driving on with it would hide the fault.
+  if (!block_b.solved)
+    throw NumericalFault("Block B: the 5x5 system of eq. 3.56 is singular or ill-conditioned at delta = " +
+                         std::to_string(steer_rad) + " rad");
+}
+
+}  // namespace
+
+// The curvature law's steering command (control_law.hpp): the steady-turning
+// steering angle for the lateral command, delta_r = atan(b a_y / max(v_x^2,
+// v_min^2)), clamped to +-delta_max. Below v_min with the command pointing
+// behind the robot (a_x < 0) the wheel goes to full lock towards a_y; a goal
+// straight behind at rest (a_y = 0, a saddle of the formula: |a_y| within
+// 1e-9 |a|, the round-off of rotating a into body axes) turns left
+// (+delta_max, counter-clockwise), so the outcome does not hang on round-off.
+double curvature_steer_command(const TricycleParams& robot, const ControlLawParams& law, const Vec2& accel_body_mps2,
+                               double body_speed_x_mps, double rolling_speed_mps) {
+  const double v2 = std::max(body_speed_x_mps * body_speed_x_mps, law.speed_floor_mps * law.speed_floor_mps);
+  const double limit = law.steer_limit_rad;
+  if (rolling_speed_mps < law.speed_floor_mps && accel_body_mps2.x() < 0.0 &&
+      accel_body_mps2.norm() > kNegligibleAccel_mps2)
+    return accel_body_mps2.y() >= -1e-9 * accel_body_mps2.norm() ? limit : -limit;
+  return std::clamp(std::atan(robot.wheelbase_m * accel_body_mps2.y() / v2), -limit, limit);
+}
+
 ControlOutput ThesisController::update(const PlanarState& measured, const std::vector<SensedPoint>& obstacle_points) {
   ControlOutput out;
   const Eigen::Matrix2d R = body_to_world(measured.heading_rad);
   const double virtual_mass_kg = robot_.frame_mass_kg;  // TRAJ.C: kp/M, kv/M
+  const bool curvature = params_.law.law == ControlLaw::Curvature;
 
   // Velocity handed to Block A and damped by the impedance (header comment).
+  // The curvature law damps the measured velocity: it has no a dt_c carry.
   Vec2 v = measured.velocity_mps;
-  if (params_.carry_commanded_acceleration) v += R * previous_accel_body_mps2_ * params_.control_period_s;
+  if (params_.carry_commanded_acceleration && !curvature) v += R * previous_accel_body_mps2_ * params_.control_period_s;
   out.block_a_velocity_world_mps = v;
 
   // Resolved acceleration: eq. 4.1 plus the repulsive field (eq. 4.5).
@@ -34,19 +67,51 @@ ControlOutput ThesisController::update(const PlanarState& measured, const std::v
     out.nearest_obstacle = *nearest;
   }
 
-  // Block A: steering command from the velocity.
-  out.block_a = inverse_kinematics(robot_, R.transpose() * v);
-  out.actuation.steer_cmd_rad = out.block_a.steer_rad;
+  // The split of the command at the measured state (model/feasible_accel.hpp).
+  const FeasibleAccelLine line = feasible_accel_line(robot_, measured);
+  const AccelSplit split = split_accel(line, out.accel_cmd_body_mps2);
+  out.rolling_speed_mps = rolling_speed_from_velocity(robot_, measured.steer_rad, measured.body_velocity_mps());
+  out.accel_feasible_body_mps2 = split.feasible_body_mps2;
+  out.accel_feasible_world_mps2 = R * split.feasible_body_mps2;
 
-  // Block B: drive torque at the measured steering angle.
+  if (!curvature) {
+    // Block A: steering command from the velocity.
+    out.block_a = inverse_kinematics(robot_, R.transpose() * v);
+    out.actuation.steer_cmd_rad = out.block_a.steer_rad;
+
+    // Block B: drive torque at the measured steering angle.
+    out.block_b_accel_body_mps2 = params_.law.block_b_accel == BlockBAccel::Command ? out.accel_cmd_body_mps2
+                                                                                     : out.accel_feasible_body_mps2;
+    out.block_b = thesis_inverse_dynamics(
+        robot_, {out.block_b_accel_body_mps2, out.block_a.omega2_radps, out.block_a.yaw_rate_radps, measured.steer_rad});
+    require_solved(out.block_b, measured.steer_rad);
+    out.block_b_feasible =
+        params_.law.block_b_accel == BlockBAccel::Feasible
+            ? out.block_b
+            : thesis_inverse_dynamics(robot_, {out.accel_feasible_body_mps2, out.block_a.omega2_radps,
+                                               out.block_a.yaw_rate_radps, measured.steer_rad});
+    out.actuation.drive_torque_Nm = out.block_b.drive_torque_Nm;
+    previous_accel_body_mps2_ = out.accel_cmd_body_mps2;
+    return out;
+  }
+
+  // Curvature law (control_law.hpp). Block A of the measured velocity gives
+  // Block B its omega_2 and theta-dot; the steering command is the curvature's.
+  const Vec2 v_body = measured.body_velocity_mps();
+  out.block_a = inverse_kinematics(robot_, v_body);
+  out.actuation.steer_cmd_rad = curvature_steer_command(robot_, params_.law, out.accel_cmd_body_mps2, v_body.x(),
+                                                        out.rolling_speed_mps);
+  // Drive: match the command along the feasible line (u-dot* of the split),
+  // forward only: below v_min a non-negligible command gets at least the creep.
+  double rolling_accel = split.rolling_accel_mps2;
+  if (out.rolling_speed_mps < params_.law.speed_floor_mps && out.accel_cmd_body_mps2.norm() > kNegligibleAccel_mps2)
+    rolling_accel = std::max(rolling_accel, params_.law.creep_accel_mps2);
+  out.block_b_accel_body_mps2 = line.offset_mps2 + rolling_accel * line.direction;
   out.block_b = thesis_inverse_dynamics(
-      robot_, {out.accel_cmd_body_mps2, out.block_a.omega2_radps, out.block_a.yaw_rate_radps, measured.steer_rad});
+      robot_, {out.block_b_accel_body_mps2, out.block_a.omega2_radps, out.block_a.yaw_rate_radps, measured.steer_rad});
+  require_solved(out.block_b, measured.steer_rad);
+  out.block_b_feasible = out.block_b;
   out.actuation.drive_torque_Nm = out.block_b.drive_torque_Nm;
-  // An unsolved Block B leaves tau_1 = 0: driving on with it would hide the fault.
-  if (!out.block_b.solved)
-    throw NumericalFault("Block B: the 5x5 system of eq. 3.56 is singular or ill-conditioned at delta = " +
-                         std::to_string(measured.steer_rad) + " rad");
-
   previous_accel_body_mps2_ = out.accel_cmd_body_mps2;
   return out;
 }

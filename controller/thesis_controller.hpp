@@ -26,9 +26,15 @@
 // direct transcription of the loop).
 //
 // The controller knows nothing about the plant behind it.
+//
+// With ControlLawParams::law = Curvature (control_law.hpp) the same impedance
+// and repulsion reach the actuators through the feasible accelerations
+// instead; see update() and control_law.hpp. Either law reports the split of
+// its command into the feasible part and the rest at the measured state.
 
 #include <vector>
 
+#include "controller/control_law.hpp"
 #include "controller/impedance.hpp"
 #include "controller/repulsion.hpp"
 #include "model/kinematics.hpp"
@@ -44,6 +50,7 @@ struct ControllerParams {
   // Add the previous commanded acceleration times dt_c to the measured
   // velocity before Block A (see above). Off gives the naive port.
   bool carry_commanded_acceleration = true;
+  ControlLawParams law;  // default: the thesis law, Block B fed the command
 };
 
 struct ControlOutput {
@@ -58,9 +65,22 @@ struct ControlOutput {
   Vec2 block_a_velocity_world_mps = Vec2::Zero();  // v_A, world frame
   WheelKinematics block_a;                       // Block A of v_A (delta_r = block_a.steer_rad)
   ThesisInverseDynamicsOutput block_b;           // Block B at the measured delta
+  // The split of the command at the measured state (model/feasible_accel.hpp).
+  double rolling_speed_mps = 0.0;                   // u of the measured velocity
+  Vec2 accel_feasible_body_mps2 = Vec2::Zero();     // projection of a_x, a_y onto the feasible line
+  Vec2 accel_feasible_world_mps2 = Vec2::Zero();    // the same, world frame
+  Vec2 block_b_accel_body_mps2 = Vec2::Zero();      // what Block B was given, body frame
+  // Block B fed the feasible part (the thesis law with block_b_accel =
+  // command computes it beside its own Block B, for comparison only).
+  ThesisInverseDynamicsOutput block_b_feasible;
   bool has_obstacle = false;                     // a sensed point was used
   SensedPoint nearest_obstacle;                  // nearest sensed point (when has_obstacle)
 };
+
+// The curvature law's steering command delta_r for the body-frame command a
+// at body speed v_x and rolling speed u (thesis_controller.cpp, control_law.hpp).
+double curvature_steer_command(const TricycleParams& robot, const ControlLawParams& law, const Vec2& accel_body_mps2,
+                               double body_speed_x_mps, double rolling_speed_mps);
 
 class ThesisController {
  public:

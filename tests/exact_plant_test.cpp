@@ -340,5 +340,102 @@ TEST(ExactPlant, ClosedLoopFreeMotionRealisesTheImpedance) {
   }
 }
 
+// --- The curvature law (controller/control_law.hpp) ---
+
+ControllerParams curvature_params(const TricycleParams& p, const Vec2& goal_m) {
+  ControllerParams cp;
+  cp.attraction.stiffness_N_per_m = 1.5;  // the thesis scenes' gains (ERRATA.md L9)
+  cp.attraction.damping_Ns_per_m = 2.0 * std::sqrt(1.5 * p.frame_mass_kg);
+  cp.goal_m = goal_m;
+  cp.law.law = ControlLaw::Curvature;
+  return cp;
+}
+
+PlanarState at_rest(const Vec2& position_m, double heading_rad) {
+  PlanarState s;
+  s.position_m = position_m;
+  s.heading_rad = heading_rad;
+  return s;
+}
+
+// From rest with the goal abeam the command is purely lateral: a_y = (K/m) 5 m
+// = 0.375 m/s^2 against the speed floor 0.1 m/s gives atan(0.4 * 0.375 / 0.01)
+// = 1.50 rad, beyond delta_max = 1: full lock towards the goal. A goal
+// straight behind (a_y = 0, the saddle) turns left, with a forward creep.
+TEST(CurvatureLaw, FromRestWithTheGoalAbeamSteersAtFullLockTowardsIt) {
+  const TricycleParams p;
+  for (double heading : {0.0, 0.7, -2.0}) {
+    const Eigen::Matrix2d R = body_to_world(heading);
+    const Vec2 start(1.0, 2.0);
+    for (double side : {1.0, -1.0}) {
+      ThesisController controller(p, curvature_params(p, start + R * Vec2(0.0, 5.0 * side)));
+      const ControlOutput out = controller.update(at_rest(start, heading), {});
+      EXPECT_EQ(out.actuation.steer_cmd_rad, side * controller.params().law.steer_limit_rad);
+      // At rest the command's rolling part is ~0 (round-off of the rotation): the creep drives.
+      EXPECT_GT(out.actuation.drive_torque_Nm, 0.0);
+    }
+    ThesisController behind(p, curvature_params(p, start + R * Vec2(-5.0, 0.0)));
+    const ControlOutput out = behind.update(at_rest(start, heading), {});
+    EXPECT_EQ(out.actuation.steer_cmd_rad, behind.params().law.steer_limit_rad);  // left, deterministic
+    EXPECT_GT(out.actuation.drive_torque_Nm, 0.0);                               // forward only
+  }
+  // Exactly behind in exact arithmetic (heading 0, goal on -x): a_y == 0.
+  ThesisController behind(p, curvature_params(p, Vec2(-4.0, 1.0)));
+  EXPECT_EQ(behind.update(at_rest(Vec2(1.0, 1.0), 0.0), {}).actuation.steer_cmd_rad, 1.0);
+}
+
+// A constant lateral command a_y at constant body speed v_x asks for
+// delta = atan(b a_y / v_x^2): the rear axle then runs on the circle of radius
+// v_x^2 / a_y (= b / tan delta), the CM on the concentric circle of radius
+// sqrt(R_P^2 + c^2), with body-frame lateral acceleration a_y. Checked on the
+// exact plant (Kane's equations, RK4) with the wheel held at that delta and
+// no drive torque (u stays constant: no dissipation, delta-dot = 0).
+TEST(CurvatureLaw, ConstantLateralCommandAtConstantSpeedGivesThePredictedCircle) {
+  const TricycleParams p;
+  const double c = p.rear_axle_to_cm_m;
+  ControlLawParams law;
+  law.law = ControlLaw::Curvature;
+  for (const auto& [v_x, a_y] : std::vector<std::pair<double, double>>{{0.8, 0.6}, {0.5, -0.3}, {1.2, 0.2}}) {
+    const double delta = curvature_steer_command(p, law, Vec2(0.0, a_y), v_x, v_x);
+    ASSERT_LT(std::abs(delta), law.steer_limit_rad);
+    const double u = v_x / std::cos(delta);
+    ExactPlant plant(p, servo(SteeringMode::Ideal), ExactPlantOptions{}, Vec2(0.0, 0.0), 0.0);
+    plant.set_dynamic_state(ReferenceState{delta, u, 0.0});
+    const double R_P = v_x * v_x / a_y;  // signed, left positive
+    const Vec2 centre(-c, R_P);
+    for (int k = 1; k <= 1000; ++k) {
+      plant.advance(command(0.0, delta), 0.01);
+      const PlanarState s = plant.state();
+      // RK4 at 1 ms over 10 s of a circle of radius >= 0.4 m: errors ~1e-12 m.
+      EXPECT_NEAR((s.position_m - centre).norm(), std::hypot(R_P, c), 1e-9) << "v_x " << v_x << " k " << k;
+      EXPECT_NEAR(s.body_velocity_mps().x(), v_x, 1e-9);
+      EXPECT_NEAR(s.yaw_rate_radps, v_x / R_P, 1e-9);  // theta-dot v_x = a_y
+    }
+  }
+}
+
+// Started facing straight away from the goal, realistic steering (k_s = 0.5
+// N m/rad): the tie-break turns the robot round, it never rolls backwards and
+// reaches. (Without the tie-break the exact plant creeps away: no round-off
+// breaks the saddle.)
+TEST(CurvatureLaw, FromRestFacingAwayFromTheGoalTurnsRoundAndReachesWithoutReversing) {
+  const TricycleParams p;
+  SteeringServoParams sv = servo(SteeringMode::Realistic);
+  sv.stiffness_Nm_per_rad = 0.5;
+  ControllerParams cp = curvature_params(p, Vec2(-4.0, 1.0));
+  ExactPlant plant(p, sv, ExactPlantOptions{}, Vec2(1.0, 1.0), 0.0);
+  ThesisController controller(p, cp);
+  double reach_s = -1.0, min_u = 0.0;
+  for (int k = 0; k < 12000 && reach_s < 0.0; ++k) {
+    const PlanarState s = plant.state();
+    min_u = std::min(min_u, s.wheel_rate_radps[0] * p.front_wheel_radius_m);
+    if ((s.position_m - cp.goal_m).norm() < 0.1) reach_s = k * cp.control_period_s;
+    plant.advance(controller.update(s, {}), cp.control_period_s);
+  }
+  RecordProperty("reach_s", sci(reach_s));
+  EXPECT_GT(reach_s, 0.0) << "never reached the goal";
+  EXPECT_GT(min_u, -1e-3);  // the reversal dead band of the run summary
+}
+
 }  // namespace
 }  // namespace trike

@@ -37,6 +37,11 @@ std::string scene_to_toml(const Scene& s) {
   o << "steering = " << (s.steering.mode == SteeringMode::Ideal ? "\"ideal\"" : "\"realistic\"") << "\n";
   o << "steering_stiffness_Nm_per_rad = " << f(s.steering.stiffness_Nm_per_rad) << "\n";
   o << "steering_damping_factor = " << f(s.steering.damping_factor) << "\n";
+  o << "law = " << (s.law.law == ControlLaw::Thesis ? "\"thesis\"" : "\"curvature\"") << "\n";
+  o << "speed_floor_mps = " << f(s.law.speed_floor_mps) << "\n";
+  o << "steer_limit_rad = " << f(s.law.steer_limit_rad) << "\n";
+  o << "creep_accel_mps2 = " << f(s.law.creep_accel_mps2) << "\n";
+  o << "block_b_accel = " << (s.law.block_b_accel == BlockBAccel::Command ? "\"command\"" : "\"feasible\"") << "\n";
 
   o << "\n[repulsion]\n";
   o << "stiffness = " << f(s.repulsion.stiffness_N_per_m2) << "\n";

@@ -61,6 +61,7 @@ ThesisController make_controller(const Scene& scene) {
   params.repulsion = scene.repulsion;
   params.goal_m = scene.goal_position_m;
   params.control_period_s = scene.control_period_s;
+  params.law = scene.law;
   return ThesisController(scene.robot, params);
 }
 
@@ -71,7 +72,12 @@ nlohmann::json plant_settings_json(const std::string& name, const Scene& scene) 
                      {"damping_Ns_per_m", scene.attraction.damping_Ns_per_m},
                      {"steering", scene.steering.mode == SteeringMode::Ideal ? "ideal" : "realistic"},
                      {"steering_stiffness_Nm_per_rad", scene.steering.stiffness_Nm_per_rad},
-                     {"steering_damping_factor", scene.steering.damping_factor}};
+                     {"steering_damping_factor", scene.steering.damping_factor},
+                     {"law", scene.law.law == ControlLaw::Thesis ? "thesis" : "curvature"},
+                     {"speed_floor_mps", scene.law.speed_floor_mps},
+                     {"steer_limit_rad", scene.law.steer_limit_rad},
+                     {"creep_accel_mps2", scene.law.creep_accel_mps2},
+                     {"block_b_accel", scene.law.block_b_accel == BlockBAccel::Command ? "command" : "feasible"}};
   j["repulsion"] = {{"stiffness", scene.repulsion.stiffness_N_per_m2},
                     {"damping", scene.repulsion.damping_Ns_per_m},
                     {"influence_radius_m", scene.repulsion.influence_radius_m},

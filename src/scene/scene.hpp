@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "controller/control_law.hpp"
 #include "controller/impedance.hpp"
 #include "controller/repulsion.hpp"
 #include "controller/steering_servo.hpp"
@@ -79,6 +80,7 @@ struct Scene {
 
   ImpedanceGains attraction;
   SteeringServoParams steering;
+  ControlLawParams law;  // controller.law and its settings
   RepulsionParams repulsion;
   std::vector<Obstacle> obstacles;
   TricycleParams robot;

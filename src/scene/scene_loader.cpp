@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <numbers>
 #include <optional>
 #include <sstream>
 #include <toml++/toml.h>
@@ -126,6 +127,20 @@ std::optional<SceneIssue> find_issue(const Scene& s) {
   if (!non_negative(s.steering.damping_factor))
     return issue("controller.steering_damping_factor",
                  "expected a finite number >= 0, got " + format_number(s.steering.damping_factor));
+  if (!positive(s.law.speed_floor_mps))
+    return issue("controller.speed_floor_mps",
+                 "expected a finite speed > 0 (v_min of the curvature law), got " + format_number(s.law.speed_floor_mps));
+  if (!(finite(s.law.steer_limit_rad) && s.law.steer_limit_rad > 0.0 && s.law.steer_limit_rad < 0.5 * std::numbers::pi))
+    return issue("controller.steer_limit_rad",
+                 "expected an angle in (0, pi/2) rad (delta_max of the curvature law), got " +
+                     format_number(s.law.steer_limit_rad));
+  if (!non_negative(s.law.creep_accel_mps2))
+    return issue("controller.creep_accel_mps2",
+                 "expected a finite acceleration >= 0, got " + format_number(s.law.creep_accel_mps2));
+  if (s.law.law == ControlLaw::Curvature && s.law.block_b_accel != BlockBAccel::Command)
+    return issue("controller.block_b_accel",
+                 "applies to the thesis law only (the curvature law always feeds Block B the feasible acceleration); "
+                 "remove it or set controller.law = \"thesis\"");
 
   if (!non_negative(s.repulsion.stiffness_N_per_m2))
     return issue("repulsion.stiffness",
@@ -386,13 +401,21 @@ Scene read_scene(const toml::table& root, const std::string& file) {
 
   if (auto t = r.table(root, "", "controller")) {
     r.check_keys(*t, "controller", {"stiffness_N_per_m", "damping_Ns_per_m", "steering",
-                                    "steering_stiffness_Nm_per_rad", "steering_damping_factor"});
+                                    "steering_stiffness_Nm_per_rad", "steering_damping_factor", "law",
+                                    "speed_floor_mps", "steer_limit_rad", "creep_accel_mps2", "block_b_accel"});
     if (auto v = r.number(*t, "controller", "stiffness_N_per_m")) s.attraction.stiffness_N_per_m = *v;
     if (auto v = r.number(*t, "controller", "damping_Ns_per_m")) s.attraction.damping_Ns_per_m = *v;
     if (auto c = r.choice(*t, "controller", "steering", {"ideal", "realistic"}))
       s.steering.mode = *c == 0 ? SteeringMode::Ideal : SteeringMode::Realistic;
     if (auto v = r.number(*t, "controller", "steering_stiffness_Nm_per_rad")) s.steering.stiffness_Nm_per_rad = *v;
     if (auto v = r.number(*t, "controller", "steering_damping_factor")) s.steering.damping_factor = *v;
+    if (auto c = r.choice(*t, "controller", "law", {"thesis", "curvature"}))
+      s.law.law = *c == 0 ? ControlLaw::Thesis : ControlLaw::Curvature;
+    if (auto v = r.number(*t, "controller", "speed_floor_mps")) s.law.speed_floor_mps = *v;
+    if (auto v = r.number(*t, "controller", "steer_limit_rad")) s.law.steer_limit_rad = *v;
+    if (auto v = r.number(*t, "controller", "creep_accel_mps2")) s.law.creep_accel_mps2 = *v;
+    if (auto c = r.choice(*t, "controller", "block_b_accel", {"command", "feasible"}))
+      s.law.block_b_accel = *c == 0 ? BlockBAccel::Command : BlockBAccel::Feasible;
   }
 
   if (auto t = r.table(root, "", "repulsion")) {
