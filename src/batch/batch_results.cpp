@@ -44,7 +44,8 @@ std::vector<std::string> results_columns(const std::vector<std::string>& axis_co
   for (const char* name : {"outcome", "reach_time_s", "min_clearance_m", "path_length_m", "final_position_error_m",
                            "max_abs_drive_torque_Nm", "steps", "expect_held", "reason",
                            "max_position_deviation_from_bullet_m", "final_position_deviation_from_bullet_m",
-                           "reach_time_deviation_from_bullet_s", "wall_time_s"})
+                           "reach_time_deviation_from_bullet_s", "infeasible_accel_rms_mps2",
+                           "forward_speed_reversals", "stops", "heading_turned_rad", "wall_time_s"})
     c.emplace_back(name);
   return c;
 }
@@ -69,6 +70,10 @@ std::string results_csv(const std::vector<std::string>& axis_columns, const std:
     cells.push_back(cell(r.max_position_deviation_from_bullet_m));
     cells.push_back(cell(r.final_position_deviation_from_bullet_m));
     cells.push_back(cell(r.reach_time_deviation_from_bullet_s));
+    cells.push_back(cell(r.infeasible_accel_rms_mps2));
+    cells.push_back(r.forward_speed_reversals ? std::to_string(*r.forward_speed_reversals) : "");
+    cells.push_back(r.stops ? std::to_string(*r.stops) : "");
+    cells.push_back(cell(r.heading_turned_rad));
     cells.push_back(cell(r.wall_time_s));
     for (std::size_t i = 0; i < cells.size(); ++i) o << (i ? "," : "") << csv_cell(cells[i]);
     o << "\n";
@@ -94,6 +99,10 @@ nlohmann::json marker_json(const ResultRow& r) {
   j["steps"] = or_null(r.steps);
   j["expect_held"] = or_null(r.expect_held);
   j["expected_outcome"] = or_null(r.expected_outcome);
+  j["infeasible_accel_rms_mps2"] = or_null(r.infeasible_accel_rms_mps2);
+  j["forward_speed_reversals"] = or_null(r.forward_speed_reversals);
+  j["stops"] = or_null(r.stops);
+  j["heading_turned_rad"] = or_null(r.heading_turned_rad);
   j["wall_time_s"] = or_null(r.wall_time_s);
   return j;
 }
@@ -120,6 +129,10 @@ std::optional<ResultRow> read_marker(const std::string& path, const std::string&
     r.steps = optional_of<int>(j, "steps");
     r.expect_held = optional_of<bool>(j, "expect_held");
     r.expected_outcome = optional_of<std::string>(j, "expected_outcome");
+    r.infeasible_accel_rms_mps2 = optional_of<double>(j, "infeasible_accel_rms_mps2");
+    r.forward_speed_reversals = optional_of<int>(j, "forward_speed_reversals");
+    r.stops = optional_of<int>(j, "stops");
+    r.heading_turned_rad = optional_of<double>(j, "heading_turned_rad");
     r.wall_time_s = optional_of<double>(j, "wall_time_s");
     return r;
   } catch (const nlohmann::json::exception&) {

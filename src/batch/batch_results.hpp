@@ -8,7 +8,8 @@
 //   path_length_m, final_position_error_m, max_abs_drive_torque_Nm, steps,
 //   expect_held, reason, max_position_deviation_from_bullet_m,
 //   final_position_deviation_from_bullet_m, reach_time_deviation_from_bullet_s,
-//   wall_time_s
+//   infeasible_accel_rms_mps2, forward_speed_reversals, stops,
+//   heading_turned_rad, wall_time_s
 // wall_time_s is last so that determinism checks can drop it (`cut`).
 // Empty cells: no value (not reached, no obstacles, no [expect], no Bullet
 // run to compare with). outcome is one of the runner's outcomes, "error"
@@ -41,6 +42,11 @@ struct ResultRow {
   std::optional<double> max_position_deviation_from_bullet_m;    // max |CM - CM_bullet| over common rows
   std::optional<double> final_position_deviation_from_bullet_m;  // at the last common row
   std::optional<double> reach_time_deviation_from_bullet_s;      // reach time minus Bullet's, both reached
+  // Motion quality (RunSummary): empty for runs that did not happen.
+  std::optional<double> infeasible_accel_rms_mps2;
+  std::optional<int> forward_speed_reversals;
+  std::optional<int> stops;
+  std::optional<double> heading_turned_rad;
   std::optional<double> wall_time_s;
 
   // Ran to an end that is not a failure: not "error"/"not_run", not

@@ -115,6 +115,10 @@ PairOutcome run_pair(const BatchRun& run, const std::string& plant_name, const s
       row.final_position_error_m = s.final_position_error_m;
       row.max_abs_drive_torque_Nm = s.max_abs_drive_torque_Nm;
       row.steps = s.steps;
+      row.infeasible_accel_rms_mps2 = s.infeasible_accel_rms_mps2;
+      row.forward_speed_reversals = s.forward_speed_reversals;
+      row.stops = s.stops;
+      row.heading_turned_rad = s.heading_turned_rad;
       if (const auto check = check_expectations(scene.expect, s)) {
         row.expect_held = check->held;
         std::string failures;

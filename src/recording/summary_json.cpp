@@ -36,6 +36,10 @@ nlohmann::json summary_json(const Scene& scene, const RunSummary& summary, const
   j["max_abs_drive_torque_Nm"] = summary.max_abs_drive_torque_Nm;
   j["steps"] = summary.steps;
   j["simulated_time_s"] = summary.simulated_time_s;
+  j["infeasible_accel_rms_mps2"] = or_null(summary.infeasible_accel_rms_mps2);
+  j["forward_speed_reversals"] = summary.forward_speed_reversals;
+  j["stops"] = summary.stops;
+  j["heading_turned_rad"] = summary.heading_turned_rad;
   j["duration_s"] = scene.duration_s;
   j["control_period_s"] = scene.control_period_s;
   j["settings"] = settings;

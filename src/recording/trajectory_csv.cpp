@@ -16,7 +16,7 @@ const std::vector<std::string>& trajectory_fixed_columns() {
       "drive_torque_Nm", "clearance_m", "Fx1_N",       "Fy1_N",            "Fx2_N",            "Fy2_N",
       "Fx3_N",        "Fy3_N",        "Gx1_N",         "Gy1_N",            "Gx2_N",            "Gy2_N",
       "Gx3_N",        "Gy3_N",        "accel_cmd_x_mps2", "accel_cmd_y_mps2", "sensed_x_m",     "sensed_y_m",
-      "sensed_range_m"};
+      "sensed_range_m", "accel_feasible_x_mps2", "accel_feasible_y_mps2", "rolling_speed_mps"};
   return columns;
 }
 
@@ -83,6 +83,13 @@ void write_trajectory_csv(std::ostream& out, const std::vector<RunRecord>& rows)
     } else {
       empty_cells(out, 3);
     }
+    if (r.accel_feasible_world_mps2) {
+      cell(out, r.accel_feasible_world_mps2->x());
+      cell(out, r.accel_feasible_world_mps2->y());
+    } else {
+      empty_cells(out, 2);
+    }
+    cell(out, r.rolling_speed_mps);
     for (const auto& name : extra_names) {
       if (auto it = r.extras.find(name); it != r.extras.end()) cell(out, it->second); else empty_cells(out, 1);
     }

@@ -2,9 +2,11 @@
 
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "model/feasible_accel.hpp"
 #include "model/numerical_fault.hpp"
 #include "recording/scene_toml.hpp"
 #include "recording/summary_json.hpp"
@@ -119,7 +121,14 @@ RunResult run_loop(const Scene& scene, Plant& plant, ObstacleSensor& sensor, Com
     if (cmd.closed_loop) {
       if (forces_finite(cmd.output.block_b.forces)) row.forces = cmd.output.block_b.forces;
       if (cmd.output.accel_cmd_world_mps2.allFinite()) row.accel_cmd_world_mps2 = cmd.output.accel_cmd_world_mps2;
+      if (cmd.output.accel_feasible_world_mps2.allFinite())
+        row.accel_feasible_world_mps2 = cmd.output.accel_feasible_world_mps2;
+      const Vec2 block_b_world = body_to_world(state.heading_rad) * cmd.output.block_b_accel_body_mps2;
+      if (block_b_world.allFinite()) row.accel_block_b_world_mps2 = block_b_world;
+      if (cmd.output.block_b_feasible.solved && forces_finite(cmd.output.block_b_feasible.forces))
+        row.block_b_feasible_forces = cmd.output.block_b_feasible.forces;
     }
+    row.rolling_speed_mps = rolling_speed_from_velocity(scene.robot, state.steer_rad, state.body_velocity_mps());
     row.clearance_m = footprint_clearance_m(footprint, state.position_m, state.heading_rad, scene.obstacles);
     row.sensed = nearest(points);
 
@@ -172,12 +181,35 @@ RunResult run_loop(const Scene& scene, Plant& plant, ObstacleSensor& sensor, Com
   }
 
   // Metrics over the recorded rows.
+  double infeasible_sq = 0.0;
+  int infeasible_rows = 0, last_sign = 0;
+  bool moving = false;
   for (std::size_t i = 0; i < result.rows.size(); ++i) {
     const RunRecord& r = result.rows[i];
-    if (i > 0) summary.path_length_m += (r.state.position_m - result.rows[i - 1].state.position_m).norm();
+    if (i > 0) {
+      summary.path_length_m += (r.state.position_m - result.rows[i - 1].state.position_m).norm();
+      summary.heading_turned_rad +=
+          std::abs(std::remainder(r.state.heading_rad - result.rows[i - 1].state.heading_rad, 2.0 * std::numbers::pi));
+    }
+    const double u = r.rolling_speed_mps;
+    if (std::abs(u) > kReversalDeadBand_mps) {
+      const int sign = u > 0.0 ? 1 : -1;
+      if (last_sign != 0 && sign != last_sign) ++summary.forward_speed_reversals;
+      last_sign = sign;
+    }
+    if (std::abs(u) > kMovingSpeed_mps) moving = true;
+    if (moving && std::abs(u) < kStopSpeed_mps) {
+      ++summary.stops;
+      moving = false;
+    }
+    if (r.accel_cmd_world_mps2 && r.accel_feasible_world_mps2) {
+      infeasible_sq += (*r.accel_cmd_world_mps2 - *r.accel_feasible_world_mps2).squaredNorm();
+      ++infeasible_rows;
+    }
     if (r.clearance_m && (!summary.min_clearance_m || *r.clearance_m < *summary.min_clearance_m))
       summary.min_clearance_m = r.clearance_m;
   }
+  if (infeasible_rows > 0) summary.infeasible_accel_rms_mps2 = std::sqrt(infeasible_sq / infeasible_rows);
   if (!result.rows.empty()) {
     summary.final_position_error_m = (result.rows.back().state.position_m - scene.goal_position_m).norm();
     summary.simulated_time_s = result.rows.back().t_s;

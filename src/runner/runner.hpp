@@ -43,6 +43,12 @@ struct RunRecord {
   std::optional<double> clearance_m;          // footprint to nearest obstacle surface; none without obstacles
   std::optional<SensedPoint> sensed;          // nearest sensed obstacle point, if any
   std::map<std::string, double> extras;       // StepReport::extras of the plant
+  // The command's split at the measured state (model/feasible_accel.hpp):
+  double rolling_speed_mps = 0.0;               // u of the measured velocity (every row)
+  std::optional<Vec2> accel_feasible_world_mps2;  // feasible part of accel_cmd; none open loop
+  // Not written to trajectory.csv (compare.json uses them):
+  std::optional<Vec2> accel_block_b_world_mps2;   // what Block B was given, world frame
+  std::optional<WheelForces> block_b_feasible_forces;  // Block B fed the feasible part
 };
 
 struct RunSummary {
@@ -56,7 +62,16 @@ struct RunSummary {
   double max_abs_drive_torque_Nm = 0.0;   // over the applied torques
   int steps = 0;                          // plant.advance() calls
   double simulated_time_s = 0.0;          // t of the last row
+  // Motion quality (issue: the feasible port of the impedance law):
+  std::optional<double> infeasible_accel_rms_mps2;  // rms |accel_cmd - feasible part|; null open loop
+  int forward_speed_reversals = 0;  // sign changes of u, ignoring |u| <= kReversalDeadBand_mps
+  int stops = 0;                    // |u| fell below kStopSpeed_mps after exceeding kMovingSpeed_mps
+  double heading_turned_rad = 0.0;  // sum of |heading change| between rows
 };
+
+inline constexpr double kReversalDeadBand_mps = 1e-3;
+inline constexpr double kStopSpeed_mps = 0.01;
+inline constexpr double kMovingSpeed_mps = 0.05;
 
 struct RunResult {
   std::vector<RunRecord> rows;
