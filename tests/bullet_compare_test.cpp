@@ -116,6 +116,41 @@ TEST_F(Compare, MetricsAgreeWithTheTrajectoriesItWrote) {
   EXPECT_LT(max_slip, 1e-2);
 }
 
+// --laws: every plant but the thesis loop runs each law, runs named
+// <plant>-<law>, pairs within a law; Bullet's acceleration residual against
+// the feasible part recomputed from the columns it wrote.
+TEST_F(Compare, LawsSideBySide) {
+  const fs::path out = dir_ / "out";
+  ASSERT_EQ(trike("compare '" + scene_.string() + "' --out '" + out.string() +
+                  "' --plants thesis,bullet --laws thesis,curvature --no-figure"),
+            0)
+      << read_text(dir_ / "stderr.txt");
+  const nlohmann::json j = nlohmann::json::parse(read_text(out / "compare.json"));
+  EXPECT_EQ(j.at("plants"), nlohmann::json({"thesis-thesis", "bullet-thesis", "bullet-curvature"}));
+  EXPECT_EQ(j.at("laws"), nlohmann::json({"thesis", "curvature"}));
+  ASSERT_EQ(j.at("pairs").size(), 1u);
+  EXPECT_EQ(j.at("pairs")[0].at("plants"), nlohmann::json({"thesis-thesis", "bullet-thesis"}));
+  EXPECT_FALSE(j.contains("bullet"));  // two Bullet runs: see bullet_runs
+  for (const char* run : {"bullet-thesis", "bullet-curvature"}) {
+    ASSERT_TRUE(j.at("bullet_runs").contains(run)) << run;
+    const auto csv = read_csv(out / run / "trajectory.csv");
+    double sum_sq = 0.0;
+    int n = 0;
+    for (size_t k = 0; k + 1 < csv.at("t_s").size(); ++k) {  // the last row applies nothing
+      const double dx = csv.at("accel_real_x_mps2")[k] - csv.at("accel_feasible_x_mps2")[k];
+      const double dy = csv.at("accel_real_y_mps2")[k] - csv.at("accel_feasible_y_mps2")[k];
+      sum_sq += dx * dx + dy * dy;
+      ++n;
+    }
+    // 17 significant digits in the CSV: round-off agreement.
+    EXPECT_NEAR(j.at("bullet_runs").at(run).at("accel_residual_vs_feasible_rms_mps2").get<double>(),
+                std::sqrt(sum_sq / n), 1e-9)
+        << run;
+    const nlohmann::json summary = nlohmann::json::parse(read_text(out / run / "summary.json"));
+    EXPECT_EQ(summary.at("settings").at("controller").at("law"), std::string(run).substr(7));
+  }
+}
+
 TEST_F(Compare, RejectsUnknownPlantsBeforeWritingAnything) {
   const fs::path out = dir_ / "out";
   EXPECT_EQ(trike("compare '" + scene_.string() + "' --out '" + out.string() + "' --plants exact,nosuch"), 2);

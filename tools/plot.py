@@ -38,6 +38,9 @@ class Run:
         with open(os.path.join(directory, "summary.json")) as f:
             self.summary = json.load(f)
         self.plant = self.summary.get("plant") or os.path.basename(os.path.normpath(directory))
+        # `trike compare --laws` names its runs <plant>-<law>: label them so.
+        if os.path.basename(os.path.normpath(directory)).startswith(self.plant + "-"):
+            self.plant = os.path.basename(os.path.normpath(directory))
         self.columns = {}
         path = os.path.join(directory, "trajectory.csv")
         with open(path, newline="") as f:

@@ -226,7 +226,12 @@ std::vector<RunTrack> load_runs(const fs::path& dir) {
     return rank(a) != rank(b) ? rank(a) < rank(b) : a.filename() < b.filename();
   });
   std::vector<RunTrack> runs;
-  for (const fs::path& p : subdirs) runs.push_back(load_run(p));
+  for (const fs::path& p : subdirs) {
+    runs.push_back(load_run(p));
+    // `trike compare --laws` names its runs <plant>-<law>: label them so.
+    const std::string n = p.filename().string();
+    if (n.rfind(runs.back().plant + "-", 0) == 0) runs.back().plant = n;
+  }
   return runs;
 }
 
