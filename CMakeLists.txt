@@ -53,6 +53,7 @@ if(TRIKE_FUZZ)
 endif()
 
 add_subdirectory(src/model)
+add_subdirectory(src/geometry)
 add_subdirectory(controller)
 add_subdirectory(src/scene)
 add_subdirectory(src/recording)

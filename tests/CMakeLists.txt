@@ -15,6 +15,7 @@ endfunction()
 
 # One line per test executable, grouped by area.
 trike_add_test(model_test SOURCES model_test.cpp LIBS trike_model)
+trike_add_test(geometry_test SOURCES geometry_test.cpp LIBS trike_geometry PkgConfig::BULLET)
 trike_add_test(controller_test SOURCES controller_test.cpp LIBS trike_controller)
 trike_add_test(thesis_loop_test SOURCES thesis_loop_test.cpp LIBS trike_controller)
 
