@@ -119,6 +119,60 @@ TEST(BlockB, StraightLineAccelerationHandWorked) {
   }
 }
 
+// At rest, pushing a wall through the frame tip with F_ext (Appendix B's
+// contact input), no acceleration wanted. By hand: nothing moves, so no wheel
+// spins up and the rear wheels, free to roll, carry no longitudinal force
+// (F_x2 = F_x3 = 0); the frame balance leaves the front wheel to supply
+// F_ext, so G_x1 = F_x1 = F_ext along the wheel and tau_1 = F_ext r_w1: the
+// drive torque balances the push through the wheel radius. Head-on with the
+// wheel straight, and at a steering angle delta pushing along the wheel
+// (alpha = delta), where the push has no component across the wheel.
+TEST(BlockB, PushingAWallAtRestHandWorked) {
+  const TricycleParams p;
+  for (double delta : {0.0, 0.4, -0.7}) {
+    for (double F : {2.0, 15.0}) {
+      const ExternalForce push{F, delta};
+      const ThesisInverseDynamicsOutput inv = thesis_inverse_dynamics(p, {Vec2::Zero(), 0.0, 0.0, delta}, push);
+      ASSERT_TRUE(inv.solved);
+      EXPECT_TRUE(Near(inv.drive_torque_Nm, F * p.front_wheel_radius_m, kRoundOff, kRoundOff)) << delta;
+      EXPECT_TRUE(Near(inv.forces.reaction_N[0].x(), F, kRoundOff, kRoundOff));
+      EXPECT_TRUE(Near(inv.forces.friction_N[0].x(), F, kRoundOff, kRoundOff));
+      EXPECT_TRUE(Near(inv.forces.friction_N[0].y(), 0.0, kRoundOff, kRoundOff));
+      for (int k = 1; k < 3; ++k) EXPECT_TRUE(Near(inv.forces.reaction_N[k].x(), 0.0, kRoundOff, kRoundOff));
+      // Block C with the same push: the robot stays at rest.
+      const ThesisAccelerations acc = thesis_forward_dynamics(p, inv.drive_torque_Nm, inv.forces, delta, push);
+      EXPECT_TRUE(Near(acc.accel_body_mps2.norm(), 0.0, kRoundOff, kRoundOff));
+      EXPECT_TRUE(Near(acc.yaw_accel_radps2, 0.0, kRoundOff, kRoundOff));
+      for (double w_dot : acc.wheel_accel_radps2) EXPECT_TRUE(Near(w_dot, 0.0, kRoundOff, kRoundOff));
+    }
+  }
+}
+
+// Block C of Block B's output with the same F_ext returns the commanded
+// acceleration and satisfies the rolling constraints, as in free motion.
+TEST(BlockBC, ForwardOfInverseReturnsTheCommandUnderContact) {
+  const TricycleParams p;
+  test::Sampler s(5);
+  for (int i = 0; i < 1000; ++i) {
+    const RandomState r = random_state(p, s);
+    const ExternalForce ext{s.uniform(0.0, 30.0), s.uniform(-3.14159, 3.14159)};
+    const ThesisInverseDynamicsOutput inv = thesis_inverse_dynamics(p, r.in, ext);
+    ASSERT_TRUE(inv.solved);
+    const ThesisAccelerations acc = thesis_forward_dynamics(p, inv.drive_torque_Nm, inv.forces, r.in.steer_rad, ext);
+    EXPECT_TRUE(Near(acc.accel_body_mps2.x(), r.in.accel_body_mps2.x(), kRoundOff, kRoundOff));
+    EXPECT_TRUE(Near(acc.accel_body_mps2.y(), r.in.accel_body_mps2.y(), kRoundOff, kRoundOff));
+    const double w = r.in.yaw_rate_radps, c = p.rear_axle_to_cm_m, bc = p.cm_to_front_m(), hl = p.half_track_m();
+    const double ax = r.in.accel_body_mps2.x(), ay = r.in.accel_body_mps2.y(), wdd = acc.yaw_accel_radps2;
+    // The constraint rows, with the contact terms of ERRATA E13.
+    EXPECT_TRUE(Near(ay - c * wdd - hl * w * w, p.rear_wheel_radius_m * r.in.omega2_radps * w, kRoundOff, kRoundOff));
+    EXPECT_TRUE(Near(p.rear_wheel_radius_m * acc.wheel_accel_radps2[1], ax - hl * wdd + c * w * w, kRoundOff, kRoundOff));
+    EXPECT_TRUE(Near(p.rear_wheel_radius_m * acc.wheel_accel_radps2[2], ax + hl * wdd + c * w * w, kRoundOff, kRoundOff));
+    const double sd = std::sin(r.in.steer_rad), cd = std::cos(r.in.steer_rad);
+    EXPECT_TRUE(Near(p.front_wheel_radius_m * acc.wheel_accel_radps2[0],
+                     (ax - bc * w * w) * cd + (ay + bc * wdd) * sd, kRoundOff, kRoundOff));
+  }
+}
+
 // Constant-delta turn. Along the circle of the rolling constraints with
 // front rolling speed u and delta fixed, the kinetic energy is
 // T = M_eff(delta) u^2 / 2 with (worked by hand from the body velocities)

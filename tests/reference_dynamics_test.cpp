@@ -9,6 +9,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "model/thesis_dynamics.hpp"
 #include "test_util.hpp"
@@ -357,6 +359,120 @@ TEST(ReferenceDynamics, DeparturesFromTheThesisAssumptionsAreTheDroppedTerms) {
     EXPECT_NEAR(m.dynamics.forces.reaction_N[1].y() - base.dynamics.forces.reaction_N[1].y(), half_centripetal, 1e-11);
     EXPECT_NEAR(m.dynamics.forces.reaction_N[2].y() - base.dynamics.forces.reaction_N[2].y(), -half_centripetal, 1e-11);
   }
+}
+
+}  // namespace
+}  // namespace trike
+
+// ---- Contact motion: F_ext at the tip of the frame (Appendix B) ----------
+
+namespace trike {
+namespace {
+
+// Contact forces up to 30 N in any body direction: a push of the order of the
+// robot's weight at the frame tip (docking, pushing).
+ExternalForce random_contact(test::Sampler& rng) {
+  return ExternalForce{rng.uniform(0.0, 30.0), rng.uniform(-kPi, kPi)};
+}
+
+// The contact force's power enters the balance as -F_ext u cos(alpha - delta);
+// and Kane's equations still agree with the Newton-Euler solve, which
+// carries the force through the frame's balances instead.
+TEST(ReferenceDynamicsContact, PowerBalanceAndKaneAgreeWithNewtonEuler) {
+  const TricycleParams p;
+  test::Sampler rng(31);
+  for (const auto& o : all_options(p)) {
+    for (int i = 0; i < 300; ++i) {
+      const ReferenceState s = random_state(rng);
+      const double tau1 = rng.uniform(-2.0, 2.0), tau_s = rng.uniform(-0.05, 0.05);
+      const ExternalForce ext = random_contact(rng);
+      const ReferenceDynamicsResult r = reference_forward_dynamics(p, o, s, tau1, tau_s, ext);
+      // Same bound as KaneAgreesWithNewtonEuler: forces now also include F_ext.
+      EXPECT_LT(r.drive_torque_mismatch_Nm, 1e-11);
+      const double h = 1e-5;
+      auto T_at = [&](double k) {
+        return reference_kinetic_energy_J(p, o,
+                                          ReferenceState{s.steer_rad + k * h * s.steer_rate_radps,
+                                                         s.rolling_speed_mps + k * h * r.rolling_accel_mps2,
+                                                         s.steer_rate_radps + k * h * r.steer_accel_radps2});
+      };
+      const double dT_dt = (T_at(1.0) - T_at(-1.0)) / (2.0 * h);
+      const double power = tau1 * s.rolling_speed_mps / p.front_wheel_radius_m + tau_s * s.steer_rate_radps -
+                           ext.force_N * s.rolling_speed_mps * std::cos(ext.angle_rad - s.steer_rad);
+      // As PowerBalanceByFiniteDifferences; the contact's power is up to 60 W.
+      EXPECT_NEAR(dT_dt, power, 1e-7);
+    }
+  }
+}
+
+// Block C of the reference's forces with the same F_ext returns the
+// reference's accelerations (Block C as Appendix B prints it).
+TEST(ReferenceDynamicsContact, ThesisBlockCOfReferenceForcesGivesReferenceAccelerations) {
+  const TricycleParams p;
+  test::Sampler rng(32);
+  for (int i = 0; i < 1000; ++i) {
+    const ReferenceState s = random_state(rng);
+    const double tau1 = rng.uniform(-3.0, 3.0);
+    const ExternalForce ext = random_contact(rng);
+    const ReferenceDynamicsResult r = reference_forward_dynamics(p, thesis_like(), s, tau1, 0.0, ext);
+    const ThesisAccelerations c = thesis_forward_dynamics(p, tau1, r.forces, s.steer_rad, ext);
+    // Bounds of the free-motion test.
+    EXPECT_NEAR(c.accel_body_mps2.x(), r.cm_accel_body_mps2.x(), 1e-12);
+    EXPECT_NEAR(c.accel_body_mps2.y(), r.cm_accel_body_mps2.y(), 1e-12);
+    EXPECT_NEAR(c.yaw_accel_radps2, r.yaw_accel_radps2, 1e-10);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(c.wheel_accel_radps2[k], r.wheel_accel_radps2[k], 1e-9);
+  }
+}
+
+// Block B with F_ext (rows 1-2 as printed, rows 3-5, tau_1 and G_y1 with
+// the terms of ERRATA E13) against the reference inverse dynamics extended
+// by the same force, like for like as ThesisBlockBAgreesWithReferenceInverseDynamics.
+// Measured: 4.8e-15 (tau_1), 1.1e-14 (F, G); with the printed rows and
+// tau_1, G_y1 of free motion instead, 0.17, 0.23 and 0.18.
+TEST(ReferenceDynamicsContact, ThesisBlockBAgreesWithReferenceInverseDynamics) {
+  const TricycleParams p;
+  test::Sampler rng(33);
+  double max_tau = 0.0, max_F = 0.0, max_G = 0.0;
+  for (int i = 0; i < 20000; ++i) {
+    ReferenceAccelCommand cmd;
+    cmd.steer_rad = rng.uniform(-80.0, 80.0) * kDeg;
+    const double speed = rng.uniform(0.01, 2.0);
+    const ReferenceState unit{cmd.steer_rad, 1.0, 0.0};
+    cmd.rolling_speed_mps = speed / reference_twist(p, unit).cm_velocity_body_mps.norm();
+    cmd.cm_accel_body_mps2 = Vec2(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0));
+    const ExternalForce ext = random_contact(rng);
+    const ReferenceAccelInverse ref = reference_inverse_dynamics_from_accel(p, thesis_like(), cmd, ext);
+    ASSERT_TRUE(ref.solved);
+    const ReferenceTwist t = reference_twist(p, ReferenceState{cmd.steer_rad, cmd.rolling_speed_mps, 0.0});
+    const ThesisInverseDynamicsOutput th = thesis_inverse_dynamics(
+        p, ThesisInverseDynamicsInput{cmd.cm_accel_body_mps2, t.wheel_rate_radps[1], t.yaw_rate_radps, cmd.steer_rad},
+        ext);
+    ASSERT_TRUE(th.solved);
+    double force_scale = std::max(1.0, ext.force_N);
+    for (int k = 0; k < 3; ++k)
+      force_scale = std::max({force_scale, ref.dynamics.forces.reaction_N[k].cwiseAbs().maxCoeff(),
+                              ref.dynamics.forces.friction_N[k].cwiseAbs().maxCoeff()});
+    max_tau = std::max(max_tau, std::abs(th.drive_torque_Nm - ref.dynamics.drive_torque_Nm) /
+                                    (force_scale * p.front_wheel_radius_m));
+    for (int k = 0; k < 3; ++k) {
+      max_F = std::max(max_F, (th.forces.reaction_N[k] - ref.dynamics.forces.reaction_N[k]).cwiseAbs().maxCoeff() /
+                                  force_scale);
+      max_G = std::max(max_G, (th.forces.friction_N[k] - ref.dynamics.forces.friction_N[k]).cwiseAbs().maxCoeff() /
+                                  force_scale);
+    }
+  }
+  auto sci = [](double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2e", v);
+    return std::string(text);
+  };
+  RecordProperty("max_rel_tau1", sci(max_tau));
+  RecordProperty("max_rel_F", sci(max_F));
+  RecordProperty("max_rel_G", sci(max_G));
+  // Twelve digits, as in free motion.
+  EXPECT_LT(max_tau, 1e-12);
+  EXPECT_LT(max_F, 1e-12);
+  EXPECT_LT(max_G, 1e-12);
 }
 
 }  // namespace

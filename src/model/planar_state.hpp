@@ -48,4 +48,15 @@ struct WheelForces {
   std::array<Vec2, 3> friction_N{Vec2::Zero(), Vec2::Zero(), Vec2::Zero()};  // G_xi, G_yi
 };
 
+// A contact force at the tip of the frame, the front axle point A = (b-c, 0)
+// of the body frame: Appendix B's "F_ext applied under an angle alpha at the
+// tip of the frame" (inputs of Blocks B and C). F_ext is the force the robot
+// exerts on what it touches, along the body-frame direction alpha; the robot
+// feels -F_ext there (Block C: m a_x = ... - F_ext cos alpha). Zero is free
+// motion, and every block then computes exactly what it computes without it.
+struct ExternalForce {
+  double force_N = 0.0;    // F_ext
+  double angle_rad = 0.0;  // alpha, from body x towards body y
+};
+
 }  // namespace trike

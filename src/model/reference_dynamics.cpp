@@ -41,7 +41,7 @@ struct Lumped {
 // Newton-Euler solve of the free bodies for given generalized accelerations
 // (header comment, "Forces"). Fills accelerations, tau_1, tau_s and forces.
 ReferenceDynamicsResult newton_euler(const Lumped& L, const ReferenceDynamicsOptions& o, const ReferenceState& s,
-                                     double u_dot, double steer_accel) {
+                                     double u_dot, double steer_accel, const ExternalForce& external) {
   const double d = s.steer_rad, u = s.rolling_speed_mps, d_dot = s.steer_rate_radps;
   const double co = std::cos(d), si = std::sin(d);
   const double sigma = si / L.b, sigma_slope = co / L.b;
@@ -89,10 +89,16 @@ ReferenceDynamicsResult newton_euler(const Lumped& L, const ReferenceDynamicsOpt
   A << co, -si, 0.0,  //
       si, co, 1.0,    //
       xf * si, xf * co, xr;
-  const Eigen::Vector3d rhs(L.m * a_O.x() + L.m_w1 * a_A.x() - Fx2 - Fx3,
-                            L.m * a_O.y() + L.m_w1 * a_A.y() + rear_lateral_inertia,
-                            L.I_cm * w_dot + xf * L.m_w1 * a_A.y() + xr * rear_lateral_inertia +
-                                L.half_l * Fx2 - L.half_l * Fx3 + tau_s_on_vehicle + 2.0 * M_rear);
+  Eigen::Vector3d rhs(L.m * a_O.x() + L.m_w1 * a_A.x() - Fx2 - Fx3,
+                      L.m * a_O.y() + L.m_w1 * a_A.y() + rear_lateral_inertia,
+                      L.I_cm * w_dot + xf * L.m_w1 * a_A.y() + xr * rear_lateral_inertia +
+                          L.half_l * Fx2 - L.half_l * Fx3 + tau_s_on_vehicle + 2.0 * M_rear);
+  // The frame also feels -F_ext at A: the wheel forces must supply F_ext on
+  // top of the inertia, and its moment (b-c) F_ext sin alpha.
+  if (external.force_N != 0.0) {
+    const double Fx = external.force_N * std::cos(external.angle_rad), Fy = external.force_N * std::sin(external.angle_rad);
+    rhs += Eigen::Vector3d(Fx, Fy, xf * Fy);
+  }
   const Eigen::Vector3d g = A.partialPivLu().solve(rhs);
   const double Gx1 = g(0), Gy1 = g(1), S = g(2);
 
@@ -150,21 +156,30 @@ double reference_kinetic_energy_J(const TricycleParams& p, const ReferenceDynami
   return 0.5 * L.M0(s.steer_rad) * u * u + 0.5 * L.J_w1 * front_yaw_rate * front_yaw_rate;
 }
 
+// The generalized force of the u equation, N: tau_1 / r_w1, and with contact
+// -F_ext cos(alpha - delta) (header comment).
+double rolling_generalized_force_N(const Lumped& L, double drive_torque_Nm, double steer_rad,
+                                   const ExternalForce& external) {
+  double Q = drive_torque_Nm / L.r1;
+  if (external.force_N != 0.0) Q -= external.force_N * std::cos(external.angle_rad - steer_rad);
+  return Q;
+}
+
 ReferenceGeneralizedAccel reference_generalized_accel(const TricycleParams& p, const ReferenceDynamicsOptions& o,
                                                       const ReferenceState& s, double drive_torque_Nm,
-                                                      double steer_torque_Nm) {
+                                                      double steer_torque_Nm, const ExternalForce& external) {
   const Lumped L(p, o);
   const double d = s.steer_rad, u = s.rolling_speed_mps, d_dot = s.steer_rate_radps;
   const double sigma = std::sin(d) / L.b, sigma_slope = std::cos(d) / L.b;
+  const double Q_u = rolling_generalized_force_N(L, drive_torque_Nm, d, external);
   ReferenceGeneralizedAccel g;
   g.steer_torque_Nm = steer_torque_Nm;
   if (o.steer_inertia_coupled) {
     // Kane's equations with delta-ddot eliminated (header comment).
-    g.rolling_accel_mps2 =
-        (drive_torque_Nm / L.r1 - sigma * steer_torque_Nm - 0.5 * L.M0_slope(d) * d_dot * u) / L.M0(d);
+    g.rolling_accel_mps2 = (Q_u - sigma * steer_torque_Nm - 0.5 * L.M0_slope(d) * d_dot * u) / L.M0(d);
     g.steer_accel_radps2 = steer_torque_Nm / L.J_w1 - sigma * g.rolling_accel_mps2 - sigma_slope * d_dot * u;
   } else {
-    g.rolling_accel_mps2 = (drive_torque_Nm / L.r1 - 0.5 * L.M0_slope(d) * d_dot * u) / L.M0(d);
+    g.rolling_accel_mps2 = (Q_u - 0.5 * L.M0_slope(d) * d_dot * u) / L.M0(d);
     g.steer_accel_radps2 = steer_torque_Nm / L.J_w1;
   }
   return g;
@@ -174,21 +189,23 @@ ReferenceGeneralizedAccel reference_generalized_accel_prescribed_steer(const Tri
                                                                        const ReferenceDynamicsOptions& o,
                                                                        const ReferenceState& s,
                                                                        double drive_torque_Nm,
-                                                                       double steer_accel_radps2) {
+                                                                       double steer_accel_radps2,
+                                                                       const ExternalForce& external) {
   const Lumped L(p, o);
   const double d = s.steer_rad, u = s.rolling_speed_mps, d_dot = s.steer_rate_radps;
   const double sigma = std::sin(d) / L.b, sigma_slope = std::cos(d) / L.b;
+  const double Q_u = rolling_generalized_force_N(L, drive_torque_Nm, d, external);
   ReferenceGeneralizedAccel g;
   g.steer_accel_radps2 = steer_accel_radps2;
   if (o.steer_inertia_coupled) {
     // First Kane equation with delta-ddot known: (M0 + J sigma^2) u-dot = tau_1/r_w1
     // - 1/2 M0' delta-dot u - J sigma (sigma' delta-dot u + delta-ddot); the second gives tau_s.
-    g.rolling_accel_mps2 = (drive_torque_Nm / L.r1 - 0.5 * L.M0_slope(d) * d_dot * u -
+    g.rolling_accel_mps2 = (Q_u - 0.5 * L.M0_slope(d) * d_dot * u -
                             L.J_w1 * sigma * (sigma_slope * d_dot * u + steer_accel_radps2)) /
                            (L.M0(d) + L.J_w1 * sigma * sigma);
     g.steer_torque_Nm = L.J_w1 * (sigma * g.rolling_accel_mps2 + sigma_slope * d_dot * u + steer_accel_radps2);
   } else {
-    g.rolling_accel_mps2 = (drive_torque_Nm / L.r1 - 0.5 * L.M0_slope(d) * d_dot * u) / L.M0(d);
+    g.rolling_accel_mps2 = (Q_u - 0.5 * L.M0_slope(d) * d_dot * u) / L.M0(d);
     g.steer_torque_Nm = L.J_w1 * steer_accel_radps2;
   }
   return g;
@@ -196,9 +213,10 @@ ReferenceGeneralizedAccel reference_generalized_accel_prescribed_steer(const Tri
 
 ReferenceDynamicsResult reference_forward_dynamics(const TricycleParams& p, const ReferenceDynamicsOptions& o,
                                                    const ReferenceState& s, double drive_torque_Nm,
-                                                   double steer_torque_Nm) {
-  const ReferenceGeneralizedAccel g = reference_generalized_accel(p, o, s, drive_torque_Nm, steer_torque_Nm);
-  ReferenceDynamicsResult r = newton_euler(Lumped(p, o), o, s, g.rolling_accel_mps2, g.steer_accel_radps2);
+                                                   double steer_torque_Nm, const ExternalForce& external) {
+  const ReferenceGeneralizedAccel g = reference_generalized_accel(p, o, s, drive_torque_Nm, steer_torque_Nm, external);
+  ReferenceDynamicsResult r =
+      newton_euler(Lumped(p, o), o, s, g.rolling_accel_mps2, g.steer_accel_radps2, external);
   r.drive_torque_mismatch_Nm = std::abs(r.drive_torque_Nm - drive_torque_Nm);
   r.drive_torque_Nm = drive_torque_Nm;
   r.steer_torque_Nm = steer_torque_Nm;
@@ -208,10 +226,11 @@ ReferenceDynamicsResult reference_forward_dynamics(const TricycleParams& p, cons
 ReferenceDynamicsResult reference_forward_dynamics_prescribed_steer(const TricycleParams& p,
                                                                     const ReferenceDynamicsOptions& o,
                                                                     const ReferenceState& s, double drive_torque_Nm,
-                                                                    double steer_accel_radps2) {
+                                                                    double steer_accel_radps2,
+                                                                    const ExternalForce& external) {
   const ReferenceGeneralizedAccel g =
-      reference_generalized_accel_prescribed_steer(p, o, s, drive_torque_Nm, steer_accel_radps2);
-  ReferenceDynamicsResult r = newton_euler(Lumped(p, o), o, s, g.rolling_accel_mps2, steer_accel_radps2);
+      reference_generalized_accel_prescribed_steer(p, o, s, drive_torque_Nm, steer_accel_radps2, external);
+  ReferenceDynamicsResult r = newton_euler(Lumped(p, o), o, s, g.rolling_accel_mps2, steer_accel_radps2, external);
   r.drive_torque_mismatch_Nm = std::abs(r.drive_torque_Nm - drive_torque_Nm);
   r.drive_torque_Nm = drive_torque_Nm;
   return r;
@@ -219,13 +238,14 @@ ReferenceDynamicsResult reference_forward_dynamics_prescribed_steer(const Tricyc
 
 ReferenceDynamicsResult reference_inverse_dynamics(const TricycleParams& p, const ReferenceDynamicsOptions& o,
                                                    const ReferenceState& s, double rolling_accel_mps2,
-                                                   double steer_accel_radps2) {
-  return newton_euler(Lumped(p, o), o, s, rolling_accel_mps2, steer_accel_radps2);
+                                                   double steer_accel_radps2, const ExternalForce& external) {
+  return newton_euler(Lumped(p, o), o, s, rolling_accel_mps2, steer_accel_radps2, external);
 }
 
 ReferenceAccelInverse reference_inverse_dynamics_from_accel(const TricycleParams& p,
                                                             const ReferenceDynamicsOptions& o,
-                                                            const ReferenceAccelCommand& cmd) {
+                                                            const ReferenceAccelCommand& cmd,
+                                                            const ExternalForce& external) {
   ReferenceAccelInverse out;
   const double b = p.wheelbase_m, c = p.rear_axle_to_cm_m;
   const double d = cmd.steer_rad, u = cmd.rolling_speed_mps;
@@ -239,7 +259,8 @@ ReferenceAccelInverse reference_inverse_dynamics_from_accel(const TricycleParams
   const double u_dot = co * ax + si * ay;
   const double d_dot = (-si * ax + co * ay) / u;
   out.steer_rate_radps = d_dot;
-  out.dynamics = reference_inverse_dynamics(p, o, ReferenceState{d, u, d_dot}, u_dot, cmd.steer_accel_radps2);
+  out.dynamics =
+      reference_inverse_dynamics(p, o, ReferenceState{d, u, d_dot}, u_dot, cmd.steer_accel_radps2, external);
   out.solved = std::isfinite(out.dynamics.drive_torque_Nm) && std::isfinite(d_dot);
   return out;
 }

@@ -54,6 +54,14 @@
 // Power balance (u times the first plus delta-dot times the second):
 //   dT/dt = tau_1 omega_1 + tau_s delta-dot, structurally.
 //
+// Contact force (ExternalForce, planar_state.hpp): the robot feels
+// -F_ext (cos alpha, sin alpha) at A, whose partial velocities are (cos delta,
+// sin delta) w.r.t. u and zero w.r.t. delta-dot (A is on the steering axis),
+// so it adds -F_ext cos(alpha - delta) to the u equation's generalized force
+// and nothing to the steering's; in the Newton-Euler solve it joins the
+// frame's force balance and, with arm b-c, its moment balance. Its power is
+// -F_ext u cos(alpha - delta).
+//
 // Thesis option (steer_inertia_coupled = false): the front wheel's yaw inertia
 // is not part of the vehicle (no J_w1 term in the drive equation, no steering
 // reaction on the frame, eq. 3.48) and the steering is the separate servo of
@@ -152,17 +160,18 @@ struct ReferenceGeneralizedAccel {
 };
 ReferenceGeneralizedAccel reference_generalized_accel(const TricycleParams& p, const ReferenceDynamicsOptions& o,
                                                       const ReferenceState& s, double drive_torque_Nm,
-                                                      double steer_torque_Nm);
+                                                      double steer_torque_Nm, const ExternalForce& external = {});
 ReferenceGeneralizedAccel reference_generalized_accel_prescribed_steer(const TricycleParams& p,
                                                                        const ReferenceDynamicsOptions& o,
                                                                        const ReferenceState& s,
                                                                        double drive_torque_Nm,
-                                                                       double steer_accel_radps2);
+                                                                       double steer_accel_radps2,
+                                                                       const ExternalForce& external = {});
 
 // Forward dynamics: state + tau_1 + tau_s -> accelerations, forces (Kane).
 ReferenceDynamicsResult reference_forward_dynamics(const TricycleParams& p, const ReferenceDynamicsOptions& o,
                                                    const ReferenceState& s, double drive_torque_Nm,
-                                                   double steer_torque_Nm);
+                                                   double steer_torque_Nm, const ExternalForce& external = {});
 
 // Forward dynamics with the steering as a kinematic input (ideal servo):
 // delta, delta-dot in `s` and delta-ddot given; returns u-dot and the steering
@@ -170,13 +179,14 @@ ReferenceDynamicsResult reference_forward_dynamics(const TricycleParams& p, cons
 ReferenceDynamicsResult reference_forward_dynamics_prescribed_steer(const TricycleParams& p,
                                                                     const ReferenceDynamicsOptions& o,
                                                                     const ReferenceState& s, double drive_torque_Nm,
-                                                                    double steer_accel_radps2);
+                                                                    double steer_accel_radps2,
+                                                                    const ExternalForce& external = {});
 
 // Inverse dynamics in generalized accelerations: state + (u-dot, delta-ddot)
 // -> tau_1, tau_s, F, G by the Newton-Euler solve alone.
 ReferenceDynamicsResult reference_inverse_dynamics(const TricycleParams& p, const ReferenceDynamicsOptions& o,
                                                    const ReferenceState& s, double rolling_accel_mps2,
-                                                   double steer_accel_radps2);
+                                                   double steer_accel_radps2, const ExternalForce& external = {});
 
 // Inverse dynamics from a commanded CM acceleration, as Block B is used.
 struct ReferenceAccelCommand {
@@ -194,6 +204,7 @@ struct ReferenceAccelInverse {
 //     + (-(c/b^2) u^2 sin^2 d, u^2 sin d cos d / b), determinant (c/b) u.
 ReferenceAccelInverse reference_inverse_dynamics_from_accel(const TricycleParams& p,
                                                             const ReferenceDynamicsOptions& o,
-                                                            const ReferenceAccelCommand& cmd);
+                                                            const ReferenceAccelCommand& cmd,
+                                                            const ExternalForce& external = {});
 
 }  // namespace trike

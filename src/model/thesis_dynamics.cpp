@@ -43,7 +43,8 @@ struct ThesisQ {
 };
 }  // namespace
 
-ThesisInverseDynamicsOutput thesis_inverse_dynamics(const TricycleParams& p, const ThesisInverseDynamicsInput& in) {
+ThesisInverseDynamicsOutput thesis_inverse_dynamics(const TricycleParams& p, const ThesisInverseDynamicsInput& in,
+                                                    const ExternalForce& external) {
   const ThesisQ q(p);
   const double s = std::sin(in.steer_rad), co = std::cos(in.steer_rad);
   const double m = p.frame_mass_kg, c = p.rear_axle_to_cm_m, l = p.track_width_m, b_c = p.cm_to_front_m();
@@ -62,6 +63,21 @@ ThesisInverseDynamicsOutput thesis_inverse_dynamics(const TricycleParams& p, con
       q.q1 * co + q.q4 * s, q.q4 * co - q.q1 * s, q.q1 - q.q3, -2.0 * q.q2, q.q3 + q.q8;
   Eigen::Matrix<double, 5, 1> rhs;
   rhs << m * in.accel_body_mps2.x(), m * in.accel_body_mps2.y(), -c * w2, r2 * omega2 * w + (l / 2.0) * w2, -c * w2;
+  // F_ext: rows 1 and 2 as Appendix B prints them (m a + F_ext (cos, sin)
+  // alpha). Rows 3-5 are printed "for F_ext = 0" (ERRATA E13): there F_x1 and
+  // F_y1 reach the constraints only through the frame's accelerations, as a
+  // body-frame force (cos, sin; -sin, cos) delta at the tip, with coefficients
+  // (q1, -q4), (0, q10), (q1, q4) for its body x and y components; -F_ext at
+  // the same point enters with the same coefficients, moved to the right.
+  const bool contact = external.force_N != 0.0;  // free motion stays bit for bit what it was
+  const double F_ext = external.force_N, ca = std::cos(external.angle_rad), sa = std::sin(external.angle_rad);
+  if (contact) {
+    rhs(0) += F_ext * ca;
+    rhs(1) += F_ext * sa;
+    rhs(2) += F_ext * (q.q1 * ca - q.q4 * sa);
+    rhs(3) += F_ext * q.q10 * sa;
+    rhs(4) += F_ext * (q.q1 * ca + q.q4 * sa);
+  }
 
   // Rows 1 and 2 give F_x3 and F_y2 in terms of the others,
   //   F_x3 = m a_x - cos F_x1 + sin F_y1 - F_x2,  F_y2 = (m a_y - sin F_x1 - cos F_y1) / 2,
@@ -104,18 +120,26 @@ ThesisInverseDynamicsOutput thesis_inverse_dynamics(const TricycleParams& p, con
   out.solved = f.allFinite();
 
   // Eq. 3.57.
-  const double tau_numerator = (q.q1 + q.q13 + q.q12 * s * s) * Fx1 + (q.q12 * s * co) * Fy1 +
-                               (q.q1 * co - q.q11 * s) * Fx2 + 2.0 * q.q10 * s * Fy2 + (q.q1 * co + q.q11 * s) * Fx3 -
-                               b_c * co * w2;
+  double tau_numerator = (q.q1 + q.q13 + q.q12 * s * s) * Fx1 + (q.q12 * s * co) * Fy1 +
+                         (q.q1 * co - q.q11 * s) * Fx2 + 2.0 * q.q10 * s * Fy2 + (q.q1 * co + q.q11 * s) * Fx3 -
+                         b_c * co * w2;
+  // The numerator is the tip's acceleration along the wheel, q1 (X cos + Y
+  // sin) + q12 Y sin for a body-frame force (X, Y) at the tip, plus the
+  // wheel's own terms; F_ext is X = -F_ext cos alpha, Y = -F_ext sin alpha.
+  if (contact) tau_numerator -= F_ext * (q.q1 * co * ca + (q.q1 + q.q12) * s * sa);
   out.drive_torque_Nm = tau_numerator / q.q14;
 
   // Eq. 3.58. The F_x3 term of G_y1 is -q27 (q1 sin - q11 cos) as in
   // INVDYN.C; eqs. 3.58 and Appendix B print "+ q11 cos" (ERRATA E4).
   // G_x1 = q28 (numerator of 3.57) + q18 F_x1, term by term as printed.
   const double Gx1 = q.q28 * tau_numerator + q.q18 * Fx1;
-  const double Gy1 = q.q27 * q.q12 * s * co * Fx1 + (1.0 + q.q1 * q.q27 + q.q12 * q.q27 * co * co) * Fy1 -
-                     q.q27 * (q.q1 * s + q.q11 * co) * Fx2 + 2.0 * q.q27 * q.q10 * co * Fy2 -
-                     q.q27 * (q.q1 * s - q.q11 * co) * Fx3 + q.q27 * b_c * w2 * s;
+  double Gy1 = q.q27 * q.q12 * s * co * Fx1 + (1.0 + q.q1 * q.q27 + q.q12 * q.q27 * co * co) * Fy1 -
+               q.q27 * (q.q1 * s + q.q11 * co) * Fx2 + 2.0 * q.q27 * q.q10 * co * Fy2 -
+               q.q27 * (q.q1 * s - q.q11 * co) * Fx3 + q.q27 * b_c * w2 * s;
+  // G_y1 = F_y1 + m_w1 (the tip's acceleration across the wheel); F_ext's
+  // part of it by the same expansion as tau_1's (ERRATA E13). G_x1 carries
+  // it through tau_numerator.
+  if (contact) Gy1 += q.q27 * F_ext * (q.q1 * s * ca - (q.q1 + q.q12) * co * sa);
   const double Gx2 = q.q16 * Fx2;
   const double Gy2 = Fy2 + q.q26 * r2 * omega2 * w;
   const double Gx3 = q.q16 * Fx3;
@@ -128,12 +152,19 @@ ThesisInverseDynamicsOutput thesis_inverse_dynamics(const TricycleParams& p, con
 }
 
 ThesisAccelerations thesis_forward_dynamics(const TricycleParams& p, double drive_torque_Nm, const WheelForces& f,
-                                            double steer_rad) {
+                                            double steer_rad, const ExternalForce& external) {
   const double s = std::sin(steer_rad), co = std::cos(steer_rad);
   const double m = p.frame_mass_kg, c = p.rear_axle_to_cm_m, half_l = p.half_track_m(), b_c = p.cm_to_front_m();
   const Vec2 F1 = f.reaction_N[0], F2 = f.reaction_N[1], F3 = f.reaction_N[2];
-  const double front_x_body = F1.x() * co - F1.y() * s;  // front reaction in the body frame
-  const double front_y_body = F1.x() * s + F1.y() * co;
+  double front_x_body = F1.x() * co - F1.y() * s;  // front reaction in the body frame
+  double front_y_body = F1.x() * s + F1.y() * co;
+  // Appendix B, Block C: "- F_ext cos alpha" in a_x, "- F_ext sin alpha" in
+  // a_y and in the tip's moment arm (b-c) of theta-ddot; F_ext acts where the
+  // front reaction does, so it joins it.
+  if (external.force_N != 0.0) {
+    front_x_body -= external.force_N * std::cos(external.angle_rad);
+    front_y_body -= external.force_N * std::sin(external.angle_rad);
+  }
   ThesisAccelerations a;
   a.accel_body_mps2 = Vec2((F2.x() + F3.x() + front_x_body) / m,   // eq. 3.46
                            (F2.y() + F3.y() + front_y_body) / m);  // eq. 3.47

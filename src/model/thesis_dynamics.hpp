@@ -22,8 +22,12 @@ struct ThesisInverseDynamicsOutput {
 };
 
 // Block B: solve eq. 3.56 (with the row corrections of ERRATA.md) for
-// F_x1, F_y1, F_x2, F_y2 = F_y3, F_x3, then tau_1 (3.57) and G (3.58).
-ThesisInverseDynamicsOutput thesis_inverse_dynamics(const TricycleParams& p, const ThesisInverseDynamicsInput& in);
+// F_x1, F_y1, F_x2, F_y2 = F_y3, F_x3, then tau_1 (3.57) and G (3.58). With a
+// contact force, the force balances carry it as Appendix B prints them and the
+// constraint rows, tau_1 and G_y1 carry the terms the thesis leaves out
+// ("For F_ext = 0, ...": ERRATA E13).
+ThesisInverseDynamicsOutput thesis_inverse_dynamics(const TricycleParams& p, const ThesisInverseDynamicsInput& in,
+                                                    const ExternalForce& external = {});
 
 // Block C outputs.
 struct ThesisAccelerations {
@@ -33,8 +37,10 @@ struct ThesisAccelerations {
 };
 
 // Block C: frame accelerations from F (eqs. 3.46-3.48) and wheel spin
-// accelerations from tau_1 and G (eqs. 3.51, 3.54).
+// accelerations from tau_1 and G (eqs. 3.51, 3.54); a contact force enters
+// a_x, a_y and theta-ddot as Appendix B's Block C prints it.
 ThesisAccelerations thesis_forward_dynamics(const TricycleParams& p, double drive_torque_Nm,
-                                            const WheelForces& forces, double steer_rad);
+                                            const WheelForces& forces, double steer_rad,
+                                            const ExternalForce& external = {});
 
 }  // namespace trike
