@@ -9,6 +9,7 @@
 #include <toml++/toml.h>
 
 #include "batch/random_obstacles.hpp"
+#include "batch/scene_key.hpp"
 #include "recording/scene_toml.hpp"
 #include "recording/text_format.hpp"
 #include "scene/scene_loader.hpp"
@@ -501,6 +502,10 @@ void resolve_sweep_runs(const Sweep& sweep, std::vector<PendingRun>& out) {
 }
 
 }  // namespace
+
+void set_scene_key(toml::table& root, const std::string& path, const toml::node& value) {
+  set_path(root, path, value);
+}
 
 std::string fnv1a_hex(const std::string& text) {
   std::uint64_t h = 0xcbf29ce484222325ULL;

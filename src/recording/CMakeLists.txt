@@ -5,6 +5,7 @@ add_library(trike_recording
   trajectory_csv.cpp
   summary_json.cpp
   scene_toml.cpp
+  trajectory_table.cpp
 )
 target_include_directories(trike_recording PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
 target_link_libraries(trike_recording PUBLIC trike_scene trike_controller nlohmann_json::nlohmann_json PRIVATE trike_warnings)
