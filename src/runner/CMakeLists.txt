@@ -7,6 +7,7 @@ add_library(trike_runner
   exact_sensor.cpp
   command_file.cpp
   plant_factory.cpp
+  compare.cpp
 )
 target_include_directories(trike_runner PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
 target_link_libraries(trike_runner
