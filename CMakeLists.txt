@@ -27,6 +27,39 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(EGL IMPORTED_TARGET egl)
 find_package(PNG REQUIRED)
 
+# The Python module (python/, `import trike`): built when pybind11 and a
+# Python 3 with its development files are found (AUTO), or forced ON/OFF.
+# -DPython3_EXECUTABLE=... picks the interpreter.
+set(TRIKE_PYTHON AUTO CACHE STRING "Build the Python module: AUTO (when pybind11 is found), ON or OFF")
+set_property(CACHE TRIKE_PYTHON PROPERTY STRINGS AUTO ON OFF)
+set(TRIKE_PYTHON_ENABLED OFF)
+if((TRIKE_SANITIZE OR TRIKE_FUZZ) AND TRIKE_PYTHON STREQUAL "AUTO")
+  # A sanitized extension cannot be loaded by an interpreter built without the sanitizers.
+  message(STATUS "Python module not built in a sanitizer or fuzzing build (TRIKE_PYTHON=AUTO)")
+elseif(NOT TRIKE_PYTHON STREQUAL "OFF")
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  if(Python3_FOUND)
+    find_package(pybind11 2.6 CONFIG)
+  endif()
+  if(Python3_FOUND AND pybind11_FOUND)
+    set(TRIKE_PYTHON_ENABLED ON)
+    message(STATUS "Python module for ${Python3_EXECUTABLE} (${Python3_VERSION}), pybind11 ${pybind11_VERSION}")
+    execute_process(COMMAND ${Python3_EXECUTABLE} -c "import numpy" RESULT_VARIABLE trike_numpy_missing
+                    OUTPUT_QUIET ERROR_QUIET)
+    if(trike_numpy_missing)
+      message(WARNING "${Python3_EXECUTABLE} cannot import numpy, which the module needs at run time: its tests "
+                      "will be skipped. Install python3-numpy, or configure with -DPython3_EXECUTABLE= an "
+                      "interpreter that has it.")
+    endif()
+  elseif(TRIKE_PYTHON STREQUAL "ON")
+    message(FATAL_ERROR "TRIKE_PYTHON=ON but pybind11 (pybind11-dev) or the Python 3 development files "
+                        "(python3-dev) were not found; tools/install-deps.sh installs them")
+  else()
+    message(WARNING "pybind11 (pybind11-dev) or the Python 3 development files (python3-dev) not found: "
+                    "the Python module is not built (tools/install-deps.sh installs them)")
+  endif()
+endif()
+
 # Project-wide warnings and sanitizers, applied per target.
 add_library(trike_warnings INTERFACE)
 target_compile_options(trike_warnings INTERFACE -Wall -Wextra -Wpedantic)
@@ -62,6 +95,9 @@ add_subdirectory(src/runner)
 add_subdirectory(src/batch)
 add_subdirectory(src/export)
 add_subdirectory(src/cli)
+if(TRIKE_PYTHON_ENABLED)
+  add_subdirectory(python)
+endif()
 
 if(TRIKE_BUILD_TESTS)
   enable_testing()

@@ -80,3 +80,18 @@ endif()
 if(TRIKE_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# The Python module's tests (tests/python, pytest): against the trike binary's
+# runs of the same scenes. Skipped, saying why, when the interpreter lacks
+# pytest or NumPy.
+if(TRIKE_PYTHON_ENABLED)
+  add_test(NAME python_tests COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/run_pytest.py)
+  set_tests_properties(python_tests PROPERTIES
+    SKIP_RETURN_CODE 77 TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;TRIKE_EXECUTABLE=$<TARGET_FILE:trike>;TRIKE_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+  # The package installed into a fresh venv by cmake --install (about 3 s).
+  add_test(NAME python_install_venv
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/install_check.sh ${Python3_EXECUTABLE} ${PROJECT_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR}/scenes/fig5_1a.toml)
+  set_tests_properties(python_install_venv PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+endif()

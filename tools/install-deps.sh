@@ -21,6 +21,8 @@ packages=(
   fonts-dejavu-core      # font for figure labels
   ffmpeg                 # MP4/GIF encoding, ffprobe in tests
   python3 python3-matplotlib python3-numpy  # time-series figures
+  pybind11-dev python3-pybind11 python3-dev  # the Python module, import trike (NumPy above)
+  python3-pytest         # its tests (tests/python)
   jq                     # tools/bench.sh reads the benchmarks' JSON
 )
 
