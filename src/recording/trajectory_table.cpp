@@ -50,8 +50,12 @@ TrajectoryTable trajectory_table(const std::vector<RunRecord>& rows) {
     } else {
       skip(3);
     }
-    for (std::size_t e = fixed; e < table.columns.size(); ++e)
-      if (auto it = r.extras.find(table.columns[e]); it != r.extras.end()) table.values[e][k] = it->second;
+    // The extra columns and each row's extras are both sorted by name: one merge walk.
+    std::size_t e = fixed;
+    for (const auto& [name, value] : r.extras) {
+      while (e < table.columns.size() && table.columns[e] < name) ++e;
+      if (e < table.columns.size() && table.columns[e] == name) table.values[e][k] = value;
+    }
   }
   return table;
 }
