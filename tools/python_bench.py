@@ -6,9 +6,9 @@ command, and writes the README's table (between <!-- python:begin --> and
     tools/python_bench.py --build build [--scene scenes/fig5_4b.toml] [--repeats 5] [--write]
 
 Both sides do the same work: build the plant, run the scene closed loop on
-Bullet, write trajectory.csv, summary.json and scene.toml. Timed inside the
-process (C++: trike batch's per-run wall time; Python: trike.run(...).write(...))
-and as whole processes:
+Bullet, write trajectory.csv, summary.json and scene.toml. Timed by CPU time
+(user + system; wall time beside it), as whole processes and, for Python,
+inside the process around trike.run(...).write(...):
     C++:    trike run SCENE --plant bullet --out DIR
     Python: python3 -c "import trike; trike.run(trike.Scene.load(SCENE), 'bullet').write(DIR)"
 The Python process also reports the time of `import trike` and of reading the
@@ -21,6 +21,7 @@ import datetime
 import os
 import platform
 import re
+import resource
 import statistics
 import subprocess
 import sys
@@ -36,25 +37,31 @@ import trike
 t1 = time.perf_counter()
 scene = trike.Scene.load(sys.argv[1])
 t2 = time.perf_counter()
+c2 = time.process_time()
 run = trike.run(scene, "bullet")
 t3 = time.perf_counter()
 run.write(sys.argv[2])
 t4 = time.perf_counter()
+c4 = time.process_time()
 trajectory = run.trajectory
 summary = run.summary
 t5 = time.perf_counter()
-print(json.dumps({"import_s": t1 - t0, "run_s": t3 - t2, "run_write_s": t4 - t2, "convert_s": t5 - t4,
+print(json.dumps({"import_s": t1 - t0, "run_s": t3 - t2, "run_write_s": t4 - t2, "run_write_cpu_s": c4 - c2, "convert_s": t5 - t4,
                   "rows": len(run), "outcome": summary["outcome"]}))
 """
 
 
 def timed(cmd, env=None):
+    """Runs cmd; returns (wall s, CPU s of the child: user + system, all threads), stdout."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
     p = subprocess.run(cmd, capture_output=True, text=True, env=env)
     elapsed = time.perf_counter() - t0
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
     if p.returncode != 0:
         sys.exit(f"python_bench: {' '.join(cmd)} failed: {p.stderr}")
-    return elapsed, p.stdout
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return elapsed, cpu, p.stdout
 
 
 def main():
@@ -69,33 +76,26 @@ def main():
     import json
     trike_exe = os.path.join(args.build, "src", "cli", "trike")
     env = dict(os.environ, PYTHONPATH=os.path.join(args.build, "python"))
-    cpp, py, inside, cpp_inside = [], [], [], []
+    cpp, py, inside = [], [], []
     with tempfile.TemporaryDirectory() as tmp:
         for i in range(args.repeats):
-            t, _ = timed([trike_exe, "run", args.scene, "--plant", "bullet", "--out", os.path.join(tmp, f"c{i}")])
-            cpp.append(t)
-            # The same run inside the C++ process: trike batch's wall time of a run covers building the
-            # plant, the run and writing its files, as run_write_s does on the Python side.
-            batch = os.path.join(tmp, f"b{i}")
-            timed([trike_exe, "batch", args.scene, "--plants", "bullet", "--jobs", "1", "--quiet", "--out", batch])
-            with open(os.path.join(batch, "results.csv")) as f:
-                header = f.readline().strip().split(",")
-                row = f.readline().strip().split(",")
-            cpp_inside.append(float(row[header.index("wall_time_s")]))
-            t, out = timed([args.python, "-c", PY_RUN, args.scene, os.path.join(tmp, f"p{i}")], env=env)
-            py.append(t)
+            wall, cpu, _ = timed([trike_exe, "run", args.scene, "--plant", "bullet", "--out", os.path.join(tmp, f"c{i}")])
+            cpp.append((wall, cpu))
+            wall, cpu, out = timed([args.python, "-c", PY_RUN, args.scene, os.path.join(tmp, f"p{i}")], env=env)
+            py.append((wall, cpu))
             inside.append(json.loads(out))
         for f in ("trajectory.csv", "summary.json"):
             with open(os.path.join(tmp, "c0", f), "rb") as a, open(os.path.join(tmp, "p0", f), "rb") as b:
                 if a.read() != b.read():
                     sys.exit(f"python_bench: {f} differs between the two sides")
 
-    c, p = statistics.median(cpp), statistics.median(py)
-    c_in = statistics.median(cpp_inside)
-    p_in = statistics.median(d["run_write_s"] for d in inside)
-    run_s = statistics.median(d["run_s"] for d in inside)
-    convert_s = statistics.median(d["convert_s"] for d in inside)
-    import_s = statistics.median(d["import_s"] for d in inside)
+    med = statistics.median
+    c_wall, c_cpu = med(w for w, _ in cpp), med(c for _, c in cpp)
+    p_wall, p_cpu = med(w for w, _ in py), med(c for _, c in py)
+    in_wall = med(d["run_write_s"] for d in inside)
+    in_cpu = med(d["run_write_cpu_s"] for d in inside)
+    convert_s = med(d["convert_s"] for d in inside)
+    import_s = med(d["import_s"] for d in inside)
     commit = subprocess.run(["git", "-C", root, "rev-parse", "--short", "HEAD"], capture_output=True,
                             text=True).stdout.strip()
     cpu = "unknown CPU"
@@ -108,21 +108,21 @@ def main():
     lines = [
         f"Measured by `tools/python_bench.py` on {datetime.date.today()}, commit {commit}: {cpu}, "
         f"{os.cpu_count()} cores, Python {platform.python_version()}; {scene} on Bullet "
-        f"({inside[0]['rows']} control periods, {inside[0]['outcome']}); medians of {args.repeats} alternating runs "
-        "per row. Every row builds the plant, runs the scene and writes the same three files (byte-identical "
-        "between C++ and Python); the process rows add starting the process and loading the scene.",
+        f"({inside[0]['rows']} control periods, {inside[0]['outcome']}); medians of {args.repeats} alternating runs. "
+        "Each builds the plant, runs the scene and writes the same three files (byte-identical between C++ and "
+        "Python). CPU time (user + system) is the measure: the machine is shared, and wall time moves with "
+        "the load of other processes.",
         "",
-        "| Bullet run | wall time | against C++ |",
-        "|---|---:|---:|",
-        f"| the run in C++ (`trike batch`'s wall time of the run: plant, run, files) | {c_in:.3f} s | 1.000 |",
-        f"| the run from Python (`trike.run(scene, \"bullet\").write(dir)`) | {p_in:.3f} s | {p_in / c_in:.3f} |",
-        f"| process `trike run --plant bullet` | {c:.3f} s | {c / c_in:.3f} |",
-        f"| process `python3 -c \"import trike; ...\"` (the same, with the interpreter and `import trike`) | "
-        f"{p:.3f} s | {p / c_in:.3f} |",
+        "| Bullet run | CPU time | against C++ | wall time |",
+        "|---|---:|---:|---:|",
+        f"| C++: the process `trike run --plant bullet` | {c_cpu:.3f} s | 1.000 | {c_wall:.3f} s |",
+        f"| Python: `trike.run(scene, \"bullet\").write(dir)`, inside the process | {in_cpu:.3f} s | "
+        f"{in_cpu / c_cpu:.3f} | {in_wall:.3f} s |",
+        f"| Python: the whole process, with the interpreter and `import trike` | {p_cpu:.3f} s | "
+        f"{p_cpu / c_cpu:.3f} | {p_wall:.3f} s |",
         "",
-        f"Inside the Python process: `import trike` (NumPy with it) {import_s * 1e3:.0f} ms, `trike.run` alone "
-        f"{run_s:.3f} s; reading the trajectory as NumPy arrays and the summary as a dict afterwards "
-        f"{convert_s * 1e3:.1f} ms.",
+        f"`import trike` (NumPy with it) takes {import_s * 1e3:.0f} ms; reading the run's trajectory as NumPy "
+        f"arrays and its summary as a dict afterwards {convert_s * 1e3:.1f} ms.",
     ]
     table = "\n".join(lines)
     print(table)
