@@ -49,7 +49,7 @@ def main():
     print(f"{'plant':8} {'K_N_per_m':>10} {'outcome':>9} {'reach_time_s':>13}")
     for (plant, k), s in summaries.items():
         reach = s["reach_time_s"]
-        print(f"{plant:8} {k:10.3f} {s['outcome']:>9} {reach if reach is not None else '-':>13}")
+        print(f"{plant:8} {k:10.3f} {s['outcome']:>9} {f'{reach:.2f}' if reach is not None else '-':>13}")
 
     try:
         import matplotlib
