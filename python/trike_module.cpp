@@ -572,6 +572,20 @@ PYBIND11_MODULE(_trike, m) {
       .def("copy", [](const PyScene& s) { return s; }, "An independent copy.")
       .def("__copy__", [](const PyScene& s) { return s; })
       .def("__deepcopy__", [](const PyScene& s, py::dict) { return s; }, py::arg("memo"))
+      .def(py::pickle(
+          // The scene's own TOML (with the keys set on it) and its source: a
+          // process pool gets the scene back as the loader resolves it.
+          [](const PyScene& s) {
+            std::ostringstream text;
+            text << s.table << "\n";
+            return py::make_tuple(text.str(), s.scene.source_path);
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 2) throw py::value_error("Scene: bad pickled state");
+            PyScene s = from_toml(t[0].cast<std::string>(), t[1].cast<std::string>());
+            s.scene.source_path = t[1].cast<std::string>();
+            return s;
+          }))
       .def("to_toml", [](const PyScene& s) { return scene_to_toml(s.scene); },
            "The resolved scene as TOML (what a run writes as scene.toml).")
       .def_property_readonly("name", [](const PyScene& s) { return s.scene.name; })

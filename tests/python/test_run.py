@@ -128,3 +128,14 @@ def test_example_sweep_stiffness(tmp_path):
     except ImportError:
         pytest.skip("matplotlib not installed: the example writes no figure")
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_scene_pickles_for_process_pools():
+    import pickle
+    scene = trike.Scene.load(scene_path("fig5_4b.toml"))
+    scene.set("controller.stiffness_N_per_m", 2.5)
+    back = pickle.loads(pickle.dumps(scene))
+    assert back.to_toml() == scene.to_toml()
+    assert back.source_path == scene.source_path
+    back.set("obstacles[0].radius_m", 1.5)  # still settable as a sweep axis
+    assert back.get("obstacles[0].radius_m") == 1.5
