@@ -47,3 +47,14 @@ def test_bullet_step_reports_extras():
     p = trike.Plant(scene, "bullet")
     report = p.advance(0.2, 0.1)
     assert "slip_lat1_mps" in report.extras and report.forces is not None
+
+
+@pytest.mark.parametrize("plant", ["thesis", "exact", "bullet"])
+def test_non_finite_actuation_raises_numerical_fault(plant):
+    # A plant refuses to go on from a non-finite state or input: the run's
+    # "diverged" outcome is, when stepping by hand, trike.NumericalFault.
+    p = trike.Plant(trike.Scene.from_toml(MINIMAL_SCENE), plant)
+    with pytest.raises(trike.NumericalFault, match=plant if plant != "thesis" else "thesis loop"):
+        for _ in range(5):
+            p.advance(float("nan"), 0.0)
+    assert issubclass(trike.NumericalFault, RuntimeError)
