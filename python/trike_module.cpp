@@ -661,8 +661,12 @@ PYBIND11_MODULE(_trike, m) {
       },
       py::arg("robot"), py::arg("accel_x_mps2"), py::arg("accel_y_mps2"), py::arg("omega2_radps"),
       py::arg("yaw_rate_radps"), py::arg("steer_rad"));
-  m.def("_block_c", &thesis_forward_dynamics, py::arg("robot"), py::arg("drive_torque_Nm"), py::arg("forces"),
-        py::arg("steer_rad"));
+  m.def(
+      "_block_c",
+      [](const TricycleParams& p, double tau, const WheelForces& forces, double steer) {
+        return thesis_forward_dynamics(p, tau, forces, steer);
+      },
+      py::arg("robot"), py::arg("drive_torque_Nm"), py::arg("forces"), py::arg("steer_rad"));
   m.def("_block_d", &forward_kinematics_block_d, py::arg("robot"), py::arg("omega1_radps"), py::arg("omega2_radps"),
         py::arg("omega3_radps"), py::arg("steer_rad"));
   // Blocks A-D over 1-D arrays of equal length.
