@@ -363,8 +363,8 @@ py::dict block_a_many(const TricycleParams& p, const Array& v_x, const Array& v_
 }
 
 py::dict block_b_many(const TricycleParams& p, const Array& a_x, const Array& a_y, const Array& omega2,
-                      const Array& yaw_rate, const Array& steer) {
-  const std::size_t n = common_size({&a_x, &a_y, &omega2, &yaw_rate, &steer});
+                      const Array& yaw_rate, const Array& steer, const Array& f_ext, const Array& alpha) {
+  const std::size_t n = common_size({&a_x, &a_y, &omega2, &yaw_rate, &steer, &f_ext, &alpha});
   std::vector<std::vector<double>> forces(12, std::vector<double>(n));
   std::vector<double> tau(n);
   py::array_t<bool> solved(static_cast<py::ssize_t>(n));
@@ -374,7 +374,8 @@ py::dict block_b_many(const TricycleParams& p, const Array& a_x, const Array& a_
     for (std::size_t k = 0; k < n; ++k) {
       const ThesisInverseDynamicsInput in{Vec2(a_x.data()[k], a_y.data()[k]), omega2.data()[k], yaw_rate.data()[k],
                                           steer.data()[k]};
-      const ThesisInverseDynamicsOutput out = thesis_inverse_dynamics(p, in);
+      const ThesisInverseDynamicsOutput out =
+          thesis_inverse_dynamics(p, in, ExternalForce{f_ext.data()[k], alpha.data()[k]});
       tau[k] = out.drive_torque_Nm;
       put_forces(out.forces, forces, k);
       solved_out(static_cast<py::ssize_t>(k)) = out.solved;
@@ -387,13 +388,14 @@ py::dict block_b_many(const TricycleParams& p, const Array& a_x, const Array& a_
   return d;
 }
 
-py::dict block_c_many(const TricycleParams& p, const Array& tau, const py::dict& forces, const Array& steer) {
+py::dict block_c_many(const TricycleParams& p, const Array& tau, const py::dict& forces, const Array& steer,
+                      const Array& f_ext, const Array& alpha) {
   std::vector<Array> f;
   for (const char* name : kForceNames) {
     if (!forces.contains(name)) throw py::key_error(std::string("forces: missing '") + name + "'");
     f.push_back(forces[name].cast<Array>());
   }
-  const std::size_t n = common_size({&tau, &steer});
+  const std::size_t n = common_size({&tau, &steer, &f_ext, &alpha});
   for (const Array& a : f)
     if (static_cast<std::size_t>(a.size()) != n) throw py::value_error("arrays of different lengths");
   std::vector<std::vector<double>> c(6, std::vector<double>(n));
@@ -403,7 +405,8 @@ py::dict block_c_many(const TricycleParams& p, const Array& tau, const py::dict&
       w.reaction_N[i] = Vec2(f[2 * i].data()[k], f[2 * i + 1].data()[k]);
       w.friction_N[i] = Vec2(f[6 + 2 * i].data()[k], f[6 + 2 * i + 1].data()[k]);
     }
-    const ThesisAccelerations a = thesis_forward_dynamics(p, tau.data()[k], w, steer.data()[k]);
+    const ThesisAccelerations a =
+        thesis_forward_dynamics(p, tau.data()[k], w, steer.data()[k], ExternalForce{f_ext.data()[k], alpha.data()[k]});
     c[0][k] = a.accel_body_mps2.x();
     c[1][k] = a.accel_body_mps2.y();
     c[2][k] = a.yaw_accel_radps2;
@@ -656,17 +659,20 @@ PYBIND11_MODULE(_trike, m) {
       py::arg("robot"), py::arg("v_x_mps"), py::arg("v_y_mps"));
   m.def(
       "_block_b",
-      [](const TricycleParams& p, double a_x, double a_y, double omega2, double yaw_rate, double steer) {
-        return thesis_inverse_dynamics(p, ThesisInverseDynamicsInput{Vec2(a_x, a_y), omega2, yaw_rate, steer});
+      [](const TricycleParams& p, double a_x, double a_y, double omega2, double yaw_rate, double steer, double f_ext,
+         double alpha) {
+        return thesis_inverse_dynamics(p, ThesisInverseDynamicsInput{Vec2(a_x, a_y), omega2, yaw_rate, steer},
+                                       ExternalForce{f_ext, alpha});
       },
       py::arg("robot"), py::arg("accel_x_mps2"), py::arg("accel_y_mps2"), py::arg("omega2_radps"),
-      py::arg("yaw_rate_radps"), py::arg("steer_rad"));
+      py::arg("yaw_rate_radps"), py::arg("steer_rad"), py::arg("external_force_N"), py::arg("external_angle_rad"));
   m.def(
       "_block_c",
-      [](const TricycleParams& p, double tau, const WheelForces& forces, double steer) {
-        return thesis_forward_dynamics(p, tau, forces, steer);
+      [](const TricycleParams& p, double tau, const WheelForces& forces, double steer, double f_ext, double alpha) {
+        return thesis_forward_dynamics(p, tau, forces, steer, ExternalForce{f_ext, alpha});
       },
-      py::arg("robot"), py::arg("drive_torque_Nm"), py::arg("forces"), py::arg("steer_rad"));
+      py::arg("robot"), py::arg("drive_torque_Nm"), py::arg("forces"), py::arg("steer_rad"),
+      py::arg("external_force_N"), py::arg("external_angle_rad"));
   m.def("_block_d", &forward_kinematics_block_d, py::arg("robot"), py::arg("omega1_radps"), py::arg("omega2_radps"),
         py::arg("omega3_radps"), py::arg("steer_rad"));
   // Blocks A-D over 1-D arrays of equal length.

@@ -70,17 +70,21 @@ def block_a(robot, v_x_mps, v_y_mps):
     return _many(_trike._block_a_many, robot, (v_x_mps, v_y_mps))
 
 
-def block_b(robot, accel_x_mps2, accel_y_mps2, omega2_radps, yaw_rate_radps, steer_rad):
+def block_b(robot, accel_x_mps2, accel_y_mps2, omega2_radps, yaw_rate_radps, steer_rad,
+            external_force_N=0.0, external_angle_rad=0.0):
     """Block B, the thesis's inverse dynamics (eqs. 3.56-3.58 with the row
     corrections of src/model/ERRATA.md): commanded body-frame CM acceleration
     a_x, a_y, left rear wheel rate, yaw rate and steering angle -> drive torque
-    tau_1 and the wheel forces F, G.
+    tau_1 and the wheel forces F, G. ``external_force_N`` and
+    ``external_angle_rad`` are Appendix B's contact force F_ext at the frame's
+    tip and its angle alpha from body x (ERRATA E13); zero is free motion.
 
     Scalars give a :class:`BlockBResult`; arrays (broadcast together) give a
     dict of arrays ``drive_torque_Nm``, ``Fx1_N`` ... ``Gy3_N`` (trajectory.csv's
     names) and ``solved`` (bool).
     """
-    args = (accel_x_mps2, accel_y_mps2, omega2_radps, yaw_rate_radps, steer_rad)
+    args = (accel_x_mps2, accel_y_mps2, omega2_radps, yaw_rate_radps, steer_rad, external_force_N,
+            external_angle_rad)
     if _scalars(args):
         return _trike._block_b(robot, *map(float, args))
     return _many(_trike._block_b_many, robot, args)
@@ -90,9 +94,10 @@ _FORCE_NAMES = ("Fx1_N", "Fy1_N", "Fx2_N", "Fy2_N", "Fx3_N", "Fy3_N",
                 "Gx1_N", "Gy1_N", "Gx2_N", "Gy2_N", "Gx3_N", "Gy3_N")
 
 
-def block_c(robot, drive_torque_Nm, forces, steer_rad):
+def block_c(robot, drive_torque_Nm, forces, steer_rad, external_force_N=0.0, external_angle_rad=0.0):
     """Block C, the thesis's forward dynamics (eqs. 3.46-3.54): drive torque,
-    wheel forces and steering angle -> frame and wheel accelerations.
+    wheel forces, steering angle and contact force (as block_b) -> frame and
+    wheel accelerations.
 
     With a :class:`WheelForces` and scalars it gives a :class:`BlockCResult`;
     with ``forces`` a dict of arrays named ``Fx1_N`` ... ``Gy3_N`` (block_b's
@@ -100,12 +105,14 @@ def block_c(robot, drive_torque_Nm, forces, steer_rad):
     yaw_accel_radps2, omega1_dot_radps2, omega2_dot_radps2, omega3_dot_radps2``.
     """
     if isinstance(forces, WheelForces):
-        return _trike._block_c(robot, float(drive_torque_Nm), forces, float(steer_rad))
+        return _trike._block_c(robot, float(drive_torque_Nm), forces, float(steer_rad), float(external_force_N),
+                               float(external_angle_rad))
     columns = [forces[n] for n in _FORCE_NAMES]
-    arrays = _np.broadcast_arrays(*[_np.asarray(a, dtype=_np.float64) for a in [drive_torque_Nm, steer_rad] + columns])
+    inputs = [drive_torque_Nm, steer_rad, external_force_N, external_angle_rad] + columns
+    arrays = _np.broadcast_arrays(*[_np.asarray(a, dtype=_np.float64) for a in inputs])
     shape = arrays[0].shape
     flat = [_np.ascontiguousarray(a).reshape(-1) for a in arrays]
-    out = _trike._block_c_many(robot, flat[0], dict(zip(_FORCE_NAMES, flat[2:])), flat[1])
+    out = _trike._block_c_many(robot, flat[0], dict(zip(_FORCE_NAMES, flat[4:])), flat[1], flat[2], flat[3])
     return {k: v.reshape(shape) for k, v in out.items()}
 
 

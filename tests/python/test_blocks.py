@@ -74,3 +74,22 @@ def test_block_d_undoes_block_a(robot):
     assert isinstance(one, trike.WheelKinematics)
     twist = trike.block_d(robot, one.omega1_radps, one.omega2_radps, one.omega3_radps, one.steer_rad)
     assert twist.velocity_mps == pytest.approx([0.5, 0.1], abs=1e-12)
+
+
+def test_blocks_b_and_c_with_a_contact_force(robot, states):
+    # Appendix B's F_ext at the frame's tip: Block C, given the same force,
+    # still undoes Block B (same 1e-9 m/s^2 as above), and the vectorised
+    # Block B equals the scalar one under contact too.
+    n = len(states["steer_rad"])
+    f_ext = np.linspace(0.0, 5.0, n)
+    alpha = np.linspace(-1.0, 1.0, n)
+    b = trike.block_b(robot, **states, external_force_N=f_ext, external_angle_rad=alpha)
+    ok = b["solved"]
+    c = trike.block_c(robot, b["drive_torque_Nm"], b, states["steer_rad"], f_ext, alpha)
+    np.testing.assert_allclose(c["accel_x_mps2"][ok], states["accel_x_mps2"][ok], atol=1e-9)
+    np.testing.assert_allclose(c["accel_y_mps2"][ok], states["accel_y_mps2"][ok], atol=1e-9)
+    free = trike.block_b(robot, **states)
+    assert not np.array_equal(free["drive_torque_Nm"][ok], b["drive_torque_Nm"][ok])  # the force matters
+    k = n - 1
+    one = trike.block_b(robot, *(float(v[k]) for v in states.values()), float(f_ext[k]), float(alpha[k]))
+    assert_bit_identical(b["drive_torque_Nm"][k], one.drive_torque_Nm)
