@@ -1,4 +1,5 @@
 add_library(trike_controller
+  force_rescaling.cpp
   repulsion.cpp
   thesis_controller.cpp
 )

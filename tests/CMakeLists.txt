@@ -17,6 +17,7 @@ endfunction()
 trike_add_test(model_test SOURCES model_test.cpp LIBS trike_model)
 trike_add_test(geometry_test SOURCES geometry_test.cpp LIBS trike_geometry PkgConfig::BULLET)
 trike_add_test(controller_test SOURCES controller_test.cpp LIBS trike_controller)
+trike_add_test(force_rescaling_test SOURCES force_rescaling_test.cpp LIBS trike_controller)
 trike_add_test(thesis_loop_test SOURCES thesis_loop_test.cpp LIBS trike_controller)
 
 trike_add_test(bullet_test SOURCES bullet_test.cpp LIBS trike_bullet)
