@@ -1,11 +1,12 @@
 # The Bullet world: multibody tricycle, obstacles, contact readout, range ring.
 add_library(trike_bullet
   bullet_world.cpp
+  extruded_polygon.cpp
   tricycle_multibody.cpp
   bullet_plant.cpp
   range_ring.cpp
 )
 target_include_directories(trike_bullet PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
 target_link_libraries(trike_bullet
-  PUBLIC trike_model trike_controller PkgConfig::BULLET nlohmann_json::nlohmann_json
+  PUBLIC trike_model trike_geometry trike_controller PkgConfig::BULLET nlohmann_json::nlohmann_json
   PRIVATE trike_warnings)

@@ -22,6 +22,7 @@ trike_add_test(thesis_loop_test SOURCES thesis_loop_test.cpp LIBS trike_controll
 
 trike_add_test(bullet_test SOURCES bullet_test.cpp LIBS trike_bullet)
 trike_add_test(bullet_ray_test SOURCES bullet_ray_test.cpp LIBS trike_bullet)
+trike_add_test(bullet_shapes_test SOURCES bullet_shapes_test.cpp LIBS trike_bullet)
 trike_add_test(reference_dynamics_test SOURCES reference_dynamics_test.cpp LIBS trike_model)
 trike_add_test(exact_plant_test SOURCES exact_plant_test.cpp LIBS trike_controller)
 trike_add_test(bullet_block_b_test SOURCES bullet_block_b_test.cpp LIBS trike_bullet)

@@ -92,6 +92,17 @@ TEST(NearestSurfacePoint, PolygonAgainstDenseBoundarySampling) {
   EXPECT_GT(nearest_surface_point(u, {2.0, 1.5}).signed_distance_m, 0.0);   // in its mouth
 }
 
+TEST(RayHit, ClosedFormsOfABox) {
+  const Polygon box = box_polygon({2, 0}, 2.0, 1.0, 0.0);  // x in [1, 3], y in [-0.5, 0.5]
+  EXPECT_NEAR(*ray_hit_m(box, {0, 0}, {1, 0}, 10.0), 1.0, 1e-15);
+  // 45 degrees from (0, -1.5): at x = 1 the ray is at y = -0.5, the corner,
+  // after sqrt(2) m.
+  EXPECT_NEAR(*ray_hit_m(box, {0, -1.5}, Point(1, 1).normalized(), 10.0), std::sqrt(2.0), 1e-15);
+  EXPECT_EQ(ray_hit_m(box, {0, 0}, {1, 0}, 0.5), std::nullopt);   // out of range
+  EXPECT_EQ(ray_hit_m(box, {0, 0}, {-1, 0}, 10.0), std::nullopt);  // facing away
+  EXPECT_EQ(ray_hit_m(box, {2, 0}, {1, 0}, 10.0), 0.0);            // inside
+}
+
 // ---- against Bullet -------------------------------------------------------
 
 // The extruded polygon as a Bullet convex hull, z in [0, 1] m, no margin so

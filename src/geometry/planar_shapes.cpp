@@ -189,6 +189,22 @@ double footprint_clearance_m(const Footprint& f, const Point& position_m, double
   return gap;
 }
 
+std::optional<double> ray_hit_m(const Polygon& polygon, const Point& origin, const Point& dir, double max_range) {
+  if (contains(polygon, origin)) return 0.0;
+  const auto& v = polygon.vertices_m;
+  std::optional<double> first;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    // origin + t dir = a + s (b - a): Cramer's rule on the 2x2 system.
+    const Point a = v[i], e = vertex(v, i + 1) - v[i];
+    const double den = cross(dir, e);
+    if (den == 0.0) continue;  // parallel: a collinear edge is reached through its neighbours' ends
+    const Point w = a - origin;
+    const double t = cross(w, e) / den, s = cross(w, dir) / den;
+    if (t >= 0.0 && t <= max_range && s >= 0.0 && s <= 1.0 && (!first || t < *first)) first = t;
+  }
+  return first;
+}
+
 bool is_convex(const Polygon& polygon) {
   const auto& v = polygon.vertices_m;
   for (std::size_t i = 0; i < v.size(); ++i)

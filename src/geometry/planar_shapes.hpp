@@ -92,4 +92,9 @@ std::vector<Polygon> convex_decomposition(const Polygon& polygon);
 
 bool is_convex(const Polygon& polygon);
 
+// The first boundary crossing of the ray origin + t dir (dir a unit vector),
+// 0 <= t <= max_range_m: t itself, 0 when the origin is inside or on the
+// boundary, nothing when the ray misses. Exact up to round-off (edge by edge).
+std::optional<double> ray_hit_m(const Polygon& polygon, const Point& origin_m, const Point& dir, double max_range_m);
+
 }  // namespace trike::geometry
