@@ -18,6 +18,7 @@
 
 #include "runner/plant_factory.hpp"
 #include "bullet_world/bullet_plant.hpp"
+#include "bullet_world/extruded_polygon.hpp"
 #include "bullet_world/range_ring.hpp"
 #include "controller/thesis_controller.hpp"
 #ifdef TRIKE_HAVE_MUJOCO
@@ -211,6 +212,45 @@ void BM_RayBulletRayTest(benchmark::State& state) {
   ray_bench(state, [](const Scene&, BulletPlant& plant) { return std::make_unique<BulletRayCaster>(plant.world()); });
 }
 BENCHMARK(BM_RayBulletRayTest);
+
+// The same obstacles as extruded 32-gons (bullet_world/extruded_polygon.hpp)
+// in a collision world of their own: the ray surfaces shapes other than
+// circles will use, beside Bullet's cylinders above.
+void BM_RayBulletTriangleMeshPrisms(benchmark::State& state) {
+  const Scene scene = bench_scene();
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher(&config);
+  btDbvtBroadphase broadphase;
+  btCollisionWorld world(&dispatcher, &broadphase, &config);
+  std::vector<std::unique_ptr<ExtrudedPolygon>> shapes;
+  std::vector<std::unique_ptr<btCollisionObject>> objects;
+  for (const Obstacle& o : scene.obstacles) {
+    std::vector<geometry::Point> v;
+    for (int k = 0; k < 32; ++k)
+      v.push_back(o.center_m + o.radius_m * geometry::Point(std::cos(k * std::numbers::pi / 16.0),
+                                                             std::sin(k * std::numbers::pi / 16.0)));
+    shapes.push_back(std::make_unique<ExtrudedPolygon>(geometry::make_polygon(v), scene.bullet.obstacle_height_m));
+    objects.push_back(std::make_unique<btCollisionObject>());
+    objects.back()->setCollisionShape(shapes.back()->ray_shape());
+    world.addCollisionObject(objects.back().get());
+  }
+  world.updateAabbs();
+  const btVector3 origin(3.0, 3.0, scene.bullet.cm_height_m);
+  int k = 0, hits = 0;
+  for (auto _ : state) {
+    const double a = (k++ % 24) * (2.0 * std::numbers::pi / 24.0);
+    const btVector3 to = origin + 3.0 * btVector3(std::cos(a), std::sin(a), 0.0);
+    btCollisionWorld::ClosestRayResultCallback result(origin, to);
+    world.rayTest(origin, to, result);
+    hits += result.hasHit();
+    benchmark::DoNotOptimize(result.m_closestHitFraction);
+  }
+  state.counters["us_per_ray"] = benchmark::Counter(static_cast<double>(state.iterations()) * 1e-6,
+                                                    benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["hit_fraction"] = static_cast<double>(hits) / static_cast<double>(state.iterations());
+  for (auto& o : objects) world.removeCollisionObject(o.get());
+}
+BENCHMARK(BM_RayBulletTriangleMeshPrisms);
 
 // The whole ring (24 rays, closest hit per obstacle) per control period.
 void BM_RangeRingSense(benchmark::State& state) {
