@@ -2,7 +2,9 @@
 # Installs what is missing, builds, and runs trike's whole test suite.
 #   tools/test.sh             unit and integration tests (ctest), then the regression sets
 #   tools/test.sh --sanitize  the same under AddressSanitizer + UndefinedBehaviorSanitizer
-#   Without --sanitize it also runs each libFuzzer harness for TRIKE_FUZZ_SECONDS (default 20; 0 skips).
+#   Without --sanitize it also runs the model, geometry, controller and scene tests under the
+#   sanitizers (TRIKE_CORE_SANITIZE=0 skips) and each libFuzzer harness for TRIKE_FUZZ_SECONDS
+#   (default 20; 0 skips).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -11,7 +13,7 @@ sanitize=0
 for arg in "$@"; do
   case "$arg" in
     --sanitize) sanitize=1 ;;
-    -h|--help) sed -n '2,5p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,7p' "$0"; exit 0 ;;
     *) echo "test.sh: unknown option '$arg' (try --help)" >&2; exit 2 ;;
   esac
 done
@@ -37,6 +39,23 @@ python3 tools/bad_inputs.py --trike "$TRIKE_BUILD_DIR/src/cli/trike" --check
 
 echo "== regression sets (tests/regression/*.set)"
 tools/regression.sh "$TRIKE_BUILD_DIR/src/cli/trike"
+
+# The lowest layers' tests under ASan + UBSan on every CI run (about 2 min
+# on 2 cores, build included); --sanitize runs the whole suite so.
+# TRIKE_CORE_SANITIZE=0 skips it.
+core_tests=(model_test reference_dynamics_test geometry_test controller_test force_rescaling_test
+            thesis_loop_test exact_plant_test scene_test)
+if [ "$sanitize" = 0 ] && [ "${TRIKE_CORE_SANITIZE:-1}" != 0 ]; then
+  echo "== model, geometry, controller and scene tests under AddressSanitizer + UndefinedBehaviorSanitizer"
+  san_build="$root/build-sanitize-core"
+  cmake -S "$root" -B "$san_build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTRIKE_SANITIZE=ON \
+        -DTRIKE_BUILD_BENCHMARKS=OFF >/dev/null
+  cmake --build "$san_build" -j "${TRIKE_JOBS:-$(nproc)}" --target "${core_tests[@]}"
+  for t in "${core_tests[@]}"; do
+    ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+      "$san_build/tests/$t" --gtest_brief=1
+  done
+fi
 
 if [ "$sanitize" = 0 ] && [ "${TRIKE_FUZZ_SECONDS:-20}" != 0 ]; then
   echo "== fuzzers (${TRIKE_FUZZ_SECONDS:-20} s each)"
