@@ -17,10 +17,12 @@ endfunction()
 trike_add_test(model_test SOURCES model_test.cpp LIBS trike_model)
 trike_add_test(geometry_test SOURCES geometry_test.cpp LIBS trike_geometry PkgConfig::BULLET)
 trike_add_test(controller_test SOURCES controller_test.cpp LIBS trike_controller)
+trike_add_test(force_rescaling_test SOURCES force_rescaling_test.cpp LIBS trike_controller)
 trike_add_test(thesis_loop_test SOURCES thesis_loop_test.cpp LIBS trike_controller)
 
 trike_add_test(bullet_test SOURCES bullet_test.cpp LIBS trike_bullet)
 trike_add_test(bullet_ray_test SOURCES bullet_ray_test.cpp LIBS trike_bullet)
+trike_add_test(bullet_shapes_test SOURCES bullet_shapes_test.cpp LIBS trike_bullet)
 trike_add_test(reference_dynamics_test SOURCES reference_dynamics_test.cpp LIBS trike_model)
 trike_add_test(feasible_accel_test SOURCES feasible_accel_test.cpp LIBS trike_model)
 trike_add_test(exact_plant_test SOURCES exact_plant_test.cpp LIBS trike_controller)
@@ -81,4 +83,19 @@ endif()
 # After MuJoCo's detection: the Bullet benchmark steps the exported MJCF too.
 if(TRIKE_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+
+# The Python module's tests (tests/python, pytest): against the trike binary's
+# runs of the same scenes. Skipped, saying why, when the interpreter lacks
+# pytest or NumPy.
+if(TRIKE_PYTHON_ENABLED)
+  add_test(NAME python_tests COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/run_pytest.py)
+  set_tests_properties(python_tests PROPERTIES
+    SKIP_RETURN_CODE 77 TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;TRIKE_EXECUTABLE=$<TARGET_FILE:trike>;TRIKE_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+  # The package installed into a fresh venv by cmake --install (about 3 s).
+  add_test(NAME python_install_venv
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/install_check.sh ${Python3_EXECUTABLE} ${PROJECT_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR}/scenes/fig5_1a.toml)
+  set_tests_properties(python_install_venv PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 endif()

@@ -12,35 +12,16 @@
 #include <sstream>
 
 #include "cli/run_support.hpp"
+#include "runner/compare.hpp"
 #include "render/renderer.hpp"
 #include "scene/input_error.hpp"
 #include "scene/scene_loader.hpp"
 
-// compare.json, written next to one run directory per plant:
-//   "scene", "plants": [names], "runs": {plant: {outcome, reason, reach_time_s,
-//   min_clearance_m, path_length_m, final_position_error_m, steps,
-//   infeasible_accel_rms_mps2, forward_speed_reversals, stops, heading_turned_rad}},
-//   "pairs": [{"plants": [a, b], "aligned_rows", "position_rms_m",
-//     "position_max_m", "heading_rms_rad", "reach_time_difference_s" (b - a,
-//     null unless both reached), "drive_torque_rms_difference_Nm"}],
-//     every listed plant against bullet (every pair when bullet is not listed);
-//     rows are time-aligned by control period (same t on every plant) up to
-//     the shorter run;
-//   "bullet": {"max_lateral_slip_mps", "contact_G_vs_block_b_rms_N" (per wheel
-//     and component), "contact_G_vs_block_b_rms_rear_side_sum_N" (the rear
-//     side forces summed, the split being indeterminate in the planar model,
-//     eq. 3.55), "accel_residual_rms_mps2" (realized minus commanded CM
-//     acceleration, world frame), "accel_cmd_rms_mps2" (its scale),
-//     "accel_residual_vs_feasible_rms_mps2" (realized minus the command's
-//     feasible part), "accel_residual_vs_block_b_input_rms_mps2" (realized
-//     minus what Block B was given), "contact_G_vs_block_b_feasible_rms_N"
-//     (and "..._rear_side_sum_N": G against Block B fed the feasible part)}.
+// compare.json (its keys: runner/compare.hpp) is written next to one run
+// directory per plant.
 // With --laws L1,L2 every plant but the thesis loop runs every law (runs
 // named <plant>-<law>; the thesis loop's v += a dt is the thesis law, so it
-// runs that one only, as "thesis-thesis"); "plants" then lists the run names,
-// "laws" the laws, pairs are taken within a law, and "bullet_runs" holds the
-// "bullet" block of each Bullet run by name ("bullet" itself only when there
-// is one Bullet run).
+// runs that one only, as "thesis-thesis").
 
 namespace trike::cli {
 
@@ -91,107 +72,6 @@ std::vector<std::string> split_laws(const std::string& list) {
   }
   if (!list.empty() && out.empty()) throw InputError("--laws: no law given");
   return out;
-}
-
-nlohmann::json optional_json(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(); }
-
-nlohmann::json run_json(const RunSummary& s) {
-  return {{"outcome", to_string(s.outcome)},
-          {"reason", s.reason ? nlohmann::json(*s.reason) : nlohmann::json()},
-          {"reach_time_s", optional_json(s.reach_time_s)},
-          {"min_clearance_m", optional_json(s.min_clearance_m)},
-          {"path_length_m", s.path_length_m},
-          {"final_position_error_m", s.final_position_error_m},
-          {"steps", s.steps},
-          {"infeasible_accel_rms_mps2", optional_json(s.infeasible_accel_rms_mps2)},
-          {"forward_speed_reversals", s.forward_speed_reversals},
-          {"stops", s.stops},
-          {"heading_turned_rad", s.heading_turned_rad}};
-}
-
-nlohmann::json pair_json(const std::string& a_name, const RunResult& a, const std::string& b_name,
-                         const RunResult& b) {
-  const size_t n = std::min(a.rows.size(), b.rows.size());
-  double pos_sq = 0.0, pos_max = 0.0, heading_sq = 0.0, torque_sq = 0.0;
-  for (size_t k = 0; k < n; ++k) {
-    const RunRecord& ra = a.rows[k];
-    const RunRecord& rb = b.rows[k];
-    const double d = (ra.state.position_m - rb.state.position_m).norm();
-    pos_sq += d * d;
-    pos_max = std::max(pos_max, d);
-    const double dh = std::remainder(ra.state.heading_rad - rb.state.heading_rad, 2.0 * std::numbers::pi);
-    heading_sq += dh * dh;
-    const double dt = ra.drive_torque_Nm - rb.drive_torque_Nm;
-    torque_sq += dt * dt;
-  }
-  const double inv_n = n > 0 ? 1.0 / static_cast<double>(n) : 0.0;
-  nlohmann::json j = {{"plants", {a_name, b_name}},
-                      {"aligned_rows", n},
-                      {"position_rms_m", std::sqrt(pos_sq * inv_n)},
-                      {"position_max_m", pos_max},
-                      {"heading_rms_rad", std::sqrt(heading_sq * inv_n)},
-                      {"drive_torque_rms_difference_Nm", std::sqrt(torque_sq * inv_n)}};
-  if (a.summary.reach_time_s && b.summary.reach_time_s)
-    j["reach_time_difference_s"] = *b.summary.reach_time_s - *a.summary.reach_time_s;
-  else
-    j["reach_time_difference_s"] = nullptr;
-  return j;
-}
-
-double extra(const RunRecord& r, const std::string& name) {
-  const auto it = r.extras.find(name);
-  return it == r.extras.end() ? std::nan("") : it->second;
-}
-
-// Squared differences of the engine's G from Block B's (per wheel, and with
-// the rear side forces summed), accumulated over rows.
-struct GDifference {
-  double sq = 0.0, side_sq = 0.0;
-  int rows = 0;
-  void add(const WheelForces& engine, const std::array<Vec2, 3>& block_b) {
-    for (size_t w = 0; w < 3; ++w) sq += (engine.friction_N[w] - block_b[w]).squaredNorm() / 3.0;
-    side_sq += (engine.friction_N[0] - block_b[0]).squaredNorm() +
-               std::pow(engine.friction_N[1].x() - block_b[1].x(), 2) +
-               std::pow(engine.friction_N[2].x() - block_b[2].x(), 2) +
-               std::pow(engine.friction_N[1].y() + engine.friction_N[2].y() - block_b[1].y() - block_b[2].y(), 2);
-    ++rows;
-  }
-};
-
-nlohmann::json bullet_json(const RunResult& bullet) {
-  double max_slip = 0.0, a_sq = 0.0, a_cmd_sq = 0.0, a_feasible_sq = 0.0, a_block_b_sq = 0.0;
-  int a_rows = 0;
-  GDifference as_run, fed_feasible;
-  for (const RunRecord& r : bullet.rows) {
-    if (r.extras.empty()) continue;  // the last row: nothing applied
-    for (int w = 1; w <= 3; ++w) max_slip = std::max(max_slip, std::abs(extra(r, "slip_lat" + std::to_string(w) + "_mps")));
-    if (r.forces) {
-      std::array<Vec2, 3> block_b;
-      for (int w = 0; w < 3; ++w)
-        block_b[static_cast<size_t>(w)] = Vec2(extra(r, "blockb_Gx" + std::to_string(w + 1) + "_N"),
-                                               extra(r, "blockb_Gy" + std::to_string(w + 1) + "_N"));
-      as_run.add(*r.forces, block_b);
-      if (r.block_b_feasible_forces) fed_feasible.add(*r.forces, r.block_b_feasible_forces->friction_N);
-    }
-    if (r.accel_cmd_world_mps2) {
-      const Vec2 real(extra(r, "accel_real_x_mps2"), extra(r, "accel_real_y_mps2"));
-      a_sq += (real - *r.accel_cmd_world_mps2).squaredNorm();
-      a_cmd_sq += r.accel_cmd_world_mps2->squaredNorm();
-      if (r.accel_feasible_world_mps2) a_feasible_sq += (real - *r.accel_feasible_world_mps2).squaredNorm();
-      if (r.accel_block_b_world_mps2) a_block_b_sq += (real - *r.accel_block_b_world_mps2).squaredNorm();
-      ++a_rows;
-    }
-  }
-  auto rms = [](double sum_sq, int n) { return n > 0 ? std::sqrt(sum_sq / n) : 0.0; };
-  return {{"max_lateral_slip_mps", max_slip},
-          {"contact_G_vs_block_b_rms_N", rms(as_run.sq, as_run.rows)},
-          {"contact_G_vs_block_b_rms_rear_side_sum_N", rms(as_run.side_sq / 3.0, as_run.rows)},
-          {"contact_G_vs_block_b_feasible_rms_N", rms(fed_feasible.sq, fed_feasible.rows)},
-          {"contact_G_vs_block_b_feasible_rms_rear_side_sum_N", rms(fed_feasible.side_sq / 3.0, fed_feasible.rows)},
-          {"accel_residual_rms_mps2", rms(a_sq, a_rows)},
-          {"accel_cmd_rms_mps2", rms(a_cmd_sq, a_rows)},
-          {"accel_residual_vs_feasible_rms_mps2", rms(a_feasible_sq, a_rows)},
-          {"accel_residual_vs_block_b_input_rms_mps2", rms(a_block_b_sq, a_rows)}};
 }
 
 std::string fmt(const nlohmann::json& v, int precision = 3) {
@@ -297,28 +177,7 @@ void compare(const CompareOptions& o) {
     }
   }
 
-  nlohmann::json j;
-  j["scene"] = scene.name;
-  j["plants"] = run_names;
-  if (!laws.empty()) j["laws"] = laws;
-  for (const auto& name : run_names) j["runs"][name] = run_json(results.at(name).summary);
-  j["pairs"] = nlohmann::json::array();
-  j["bullet_runs"] = nlohmann::json::object();
-  for (const Group& g : groups) {
-    const std::string bullet = "bullet" + g.suffix;
-    const bool has_bullet = results.count(bullet) > 0;
-    for (size_t a = 0; a < g.runs.size(); ++a) {
-      if (has_bullet) {
-        if (g.runs[a] != bullet)
-          j["pairs"].push_back(pair_json(g.runs[a], results.at(g.runs[a]), bullet, results.at(bullet)));
-      } else {
-        for (size_t b = a + 1; b < g.runs.size(); ++b)
-          j["pairs"].push_back(pair_json(g.runs[a], results.at(g.runs[a]), g.runs[b], results.at(g.runs[b])));
-      }
-    }
-    if (has_bullet) j["bullet_runs"][bullet] = bullet_json(results.at(bullet));
-  }
-  if (j["bullet_runs"].size() == 1) j["bullet"] = j["bullet_runs"].begin().value();
+  const nlohmann::json j = compare_json(scene.name, run_names, results, laws);
 
   const std::filesystem::path path = std::filesystem::path(o.out_dir) / "compare.json";
   const std::filesystem::path tmp = path.string() + ".tmp";
