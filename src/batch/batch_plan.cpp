@@ -280,8 +280,12 @@ Sweep read_sweep(const std::string& file) {
          "expected the path of the scene to sweep, relative to the sweep file");
   const fs::path base_rel(base->as_string()->get());
   s.base_path = base_rel.is_absolute() ? base_rel.string() : (fs::path(file).parent_path() / base_rel).lexically_normal().string();
-  if (!fs::exists(s.base_path))
+  std::error_code base_ec;
+  const fs::file_status base_status = fs::status(s.base_path, base_ec);
+  if (base_status.type() == fs::file_type::not_found)
     fail(file, base->source(), "base", "the scene file " + s.base_path + " does not exist");
+  if (base_ec)  // a name over 255 bytes, a symlink loop, a permission
+    fail(file, base->source(), "base", "cannot open the scene file " + s.base_path + ": " + base_ec.message());
   s.base_scene = load_scene(s.base_path);  // the base must be valid on its own
   s.base = parse_toml_file(s.base_path, "scene file");
   // The base scene's [expect] describes that scene, not the swept ones: a

@@ -8,7 +8,10 @@
 #include <memory>
 #include <mutex>
 #include <thread>
+#include <unistd.h>
+#include <cstdint>
 
+#include "recording/output_path.hpp"
 #include "recording/text_format.hpp"
 #include "runner/outcome.hpp"
 #include "runner/plant_factory.hpp"
@@ -51,6 +54,88 @@ std::optional<nlohmann::json> read_manifest(const std::string& dir) {
     return j;
   } catch (const nlohmann::json::exception&) {
     return std::nullopt;
+  }
+}
+
+// A run id as plan_batch makes it: the zero-padded run index, '-', a hex
+// hash ("0007-3fa2c4d1"). Ids read from disk are checked against this form
+// before they name a directory, so that no id ("../../x", "/etc") reaches
+// outside --out.
+bool is_run_id(const std::string& id, std::size_t index) {
+  const std::size_t dash = id.find('-');
+  if (dash == std::string::npos || dash < 1 || dash > 20 || id.size() - dash - 1 < 1 || id.size() - dash - 1 > 16)
+    return false;
+  for (std::size_t k = 0; k < id.size(); ++k) {
+    const char c = id[k];
+    const bool ok = k < dash ? (c >= '0' && c <= '9') : k == dash || (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f');
+    if (!ok) return false;
+  }
+  std::size_t value = 0;
+  for (std::size_t k = 0; k < dash; ++k) {
+    if (value > (SIZE_MAX - 9) / 10) return false;
+    value = value * 10 + static_cast<std::size_t>(id[k] - '0');
+  }
+  return value == index;
+}
+
+// A manifest read from a shard is untrusted: every run id, index and plant
+// name is checked before any of them becomes a path under --out.
+void validate_manifest(const nlohmann::json& m, const std::string& dir) {
+  const std::string file = (fs::path(dir) / "batch.json").string();
+  auto bad = [&](const std::string& what) { throw InputError("--merge: " + printable(file) + ": " + what); };
+  if (!m.at("plants").is_array() || m.at("plants").empty()) bad("plants: expected a list of plant names");
+  std::vector<std::string> seen;
+  for (const nlohmann::json& p : m.at("plants")) {
+    const auto& known = plant_names();
+    if (!p.is_string() || std::find(known.begin(), known.end(), p.get<std::string>()) == known.end())
+      bad("plants: " + printable(p.dump()) + " is not a plant name");
+    if (std::find(seen.begin(), seen.end(), p.get<std::string>()) != seen.end()) bad("plants: " + p.dump() + " is listed twice");
+    seen.push_back(p.get<std::string>());
+  }
+  if (!m.at("axes").is_array()) bad("axes: expected a list");
+  const nlohmann::json& runs = m.at("runs");
+  if (!runs.is_array()) bad("runs: expected a list");
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const nlohmann::json& r = runs[i];
+    const std::string where = "runs[" + std::to_string(i) + "]";
+    if (!r.is_object() || !r.contains("index") || !r.contains("id") || !r.contains("scene") || !r.contains("values"))
+      bad(where + ": expected index, id, scene and values");
+    if (!r.at("index").is_number_unsigned() || r.at("index").get<std::size_t>() != i)
+      bad(where + ".index: expected " + std::to_string(i));
+    if (!r.at("id").is_string() || !is_run_id(r.at("id").get<std::string>(), i))
+      bad(where + ".id: " + printable(r.at("id").dump()) + " is not the run id of run " + std::to_string(i) +
+          " (expected the zero-padded index, '-', hex digits)");
+    if (!r.at("scene").is_string()) bad(where + ".scene: expected a string");
+    if (!r.at("values").is_array() || r.at("values").size() != m.at("axes").size() ||
+        !std::all_of(r.at("values").begin(), r.at("values").end(), [](const nlohmann::json& v) { return v.is_string(); }))
+      bad(where + ".values: expected one string per axis");
+  }
+}
+
+// Copies through a temporary and a rename: a copy killed halfway leaves no
+// file cut short under the final name.
+void copy_file_atomically(const fs::path& from, const fs::path& to) {
+  fs::path temporary = to;
+  temporary += ".tmp." + std::to_string(static_cast<long long>(::getpid()));
+  fs::copy_file(from, temporary, fs::copy_options::overwrite_existing);
+  fs::rename(temporary, to);
+}
+
+const std::vector<std::string> kTopFiles = {"batch.json", "results.csv", "results.json"};
+const std::vector<std::string> kRunFiles = {"scene.toml"};
+const std::vector<std::string> kPlantFiles = {"trajectory.csv", "summary.json", "scene.toml", "result.json"};
+
+// The temporaries a killed batch or merge left in DIR (only names this
+// program writes, only in the directories of `manifest`'s runs).
+void remove_stale_temporaries_of(const std::string& out_dir, const nlohmann::json& manifest) {
+  remove_stale_temporaries(out_dir, kTopFiles);
+  const auto plants = manifest.at("plants").get<std::vector<std::string>>();
+  for (const nlohmann::json& run : manifest.at("runs")) {
+    const fs::path dir = run_dir(out_dir, run.at("id").get<std::string>());
+    std::error_code ec;
+    if (!fs::is_directory(fs::symlink_status(dir, ec))) continue;
+    remove_stale_temporaries(dir.string(), kRunFiles);
+    for (const std::string& plant : plants) remove_stale_temporaries((dir / plant).string(), kPlantFiles);
   }
 }
 
@@ -150,7 +235,7 @@ void link_plant_dir(const fs::path& from, const fs::path& to) {
   fs::create_directories(to);
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(from))
-    if (e.is_regular_file() && e.path().filename() != "result.json" &&
+    if (e.is_regular_file() && !e.is_symlink() && e.path().filename() != "result.json" &&
         e.path().filename().string().find(".tmp.") == std::string::npos)
       files.push_back(e.path());
   std::sort(files.begin(), files.end());
@@ -158,7 +243,7 @@ void link_plant_dir(const fs::path& from, const fs::path& to) {
   for (const fs::path& f : files) {
     std::error_code ec;
     fs::create_hard_link(f, to / f.filename(), ec);
-    if (ec) fs::copy_file(f, to / f.filename(), fs::copy_options::overwrite_existing);
+    if (ec) copy_file_atomically(f, to / f.filename());
   }
 }
 
@@ -274,6 +359,7 @@ BatchReport run_batch(const BatchPlan& plan, const BatchOptions& options) {
   if (options.out_dir.empty()) throw InputError("--out: give an output directory");
   const nlohmann::json manifest = manifest_json(plan, options.plants, options.shard);
   check_out_dir(options.out_dir, manifest);
+  remove_stale_temporaries_of(options.out_dir, manifest);
 
   fs::create_directories(fs::path(options.out_dir) / "runs");
   write_file_atomically((fs::path(options.out_dir) / "batch.json").string(), manifest.dump(2) + "\n");
@@ -350,6 +436,7 @@ BatchReport merge_batches(const std::vector<std::string>& shard_dirs, const std:
   for (const std::string& dir : shard_dirs) {
     std::optional<nlohmann::json> m = read_manifest(dir);
     if (!m) throw InputError("--merge: " + dir + " holds no batch (no readable batch.json)");
+    validate_manifest(*m, dir);
     if (!manifests.empty() && !same_plan(manifests.front(), *m))
       throw InputError("--merge: " + dir + " holds a different batch from " + shard_dirs.front() +
                        " (other runs, swept keys or plants)");
@@ -361,25 +448,43 @@ BatchReport merge_batches(const std::vector<std::string>& shard_dirs, const std:
   nlohmann::json manifest = manifests.front();
   manifest["shard"] = {{"index", 0}, {"count", 1}};
   check_out_dir(out_dir, manifest);
+  remove_stale_temporaries_of(out_dir, manifest);
   fs::create_directories(fs::path(out_dir) / "runs");
   write_file_atomically((fs::path(out_dir) / "batch.json").string(), manifest.dump(2) + "\n");
 
+  // A run's scene.toml is (re)copied whenever it is missing or not the size
+  // of the shard's: a merge killed during an earlier, non-atomic copy left an
+  // empty one that would otherwise stay.
+  auto ensure_scene = [&](const std::string& id, const std::string& shard) {
+    const fs::path target = run_dir(out_dir, id) / "scene.toml";
+    const fs::path source = run_dir(shard, id) / "scene.toml";
+    std::error_code ec;
+    const auto source_size = fs::file_size(source, ec);
+    if (ec) return false;
+    const auto target_size = fs::file_size(target, ec);
+    if (ec || target_size != source_size) copy_file_atomically(source, target);
+    return true;
+  };
   const auto plants = manifest.at("plants").get<std::vector<std::string>>();
   std::vector<std::size_t> all;
   for (const nlohmann::json& run : manifest.at("runs")) {
     const std::string id = run.at("id").get<std::string>();
     all.push_back(run.at("index").get<std::size_t>());
+    bool scene_done = false;
     for (const std::string& plant : plants) {
       if (read_marker(marker_path(out_dir, id, plant).string(), id, plant)) continue;  // merged before
       for (const std::string& dir : shard_dirs) {
         if (!read_marker(marker_path(dir, id, plant).string(), id, plant)) continue;
-        const fs::path scene = run_dir(out_dir, id) / "scene.toml";
         fs::create_directories(run_dir(out_dir, id));
-        if (!fs::exists(scene)) fs::copy_file(run_dir(dir, id) / "scene.toml", scene);
+        if (!scene_done) scene_done = ensure_scene(id, dir);
         link_plant_dir(run_dir(dir, id) / plant, run_dir(out_dir, id) / plant);
         break;
       }
     }
+    std::error_code ec;
+    if (!scene_done && fs::is_directory(run_dir(out_dir, id), ec))
+      for (const std::string& dir : shard_dirs)
+        if (ensure_scene(id, dir)) break;
   }
   BatchReport report;
   report.rows = collect_rows(out_dir, manifest, all);

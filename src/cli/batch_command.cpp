@@ -15,6 +15,7 @@
 #include "batch/batch_runner.hpp"
 #include "batch/bounds.hpp"
 #include "cli/run_support.hpp"
+#include "recording/output_path.hpp"
 #include "recording/text_format.hpp"
 #include "runner/plant_factory.hpp"
 #include "scene/input_error.hpp"
@@ -82,7 +83,31 @@ std::string utc_now() {
   return buffer;
 }
 
+// Every output location is checked before the plan is made: --out (a
+// writable directory, or one that can be made), --write-bounds (a file that
+// can be written), and no input file among the outputs: batch.json and the
+// results at the top of --out, anything below --out/runs, or --write-bounds.
+void check_outputs(const BatchOptionsCli& o) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> inputs = o.scenes;
+  inputs.insert(inputs.end(), o.sweeps.begin(), o.sweeps.end());
+  if (!o.bounds.empty()) inputs.push_back(o.bounds);
+  check_output_directory("--out", o.out_dir);
+  for (const char* name : {"batch.json", "results.csv", "results.json"})
+    check_not_an_input("--out", (fs::path(o.out_dir) / name).string(), inputs);
+  const std::string runs = (fs::path(o.out_dir) / "runs").string();
+  for (const std::string& input : inputs)
+    if (lies_under(input, runs))
+      throw InputError("--out: " + printable(o.out_dir) + ": the input file " + printable(input) +
+                       " lies in its runs/, which the batch rewrites; copy it elsewhere first");
+  if (!o.write_bounds.empty()) {
+    check_output_file("--write-bounds", o.write_bounds, /*create_parents=*/true);
+    check_not_an_input("--write-bounds", o.write_bounds, inputs);
+  }
+}
+
 int run(const BatchOptionsCli& o) {
+  check_outputs(o);
   // A bad bounds file is bad input, found before anything runs.
   if (!o.bounds.empty()) (void)batch::check_bounds(o.bounds, {});
   batch::BatchReport report;
@@ -101,7 +126,6 @@ int run(const BatchOptionsCli& o) {
       const char* task = std::getenv("SLURM_ARRAY_TASK_ID");
       options.shard = batch::parse_shard(o.shard, task ? std::optional<std::string>(task) : std::nullopt);
     }
-    check_output_dir(o.out_dir);
     const batch::BatchPlan plan = batch::plan_batch(o.scenes, o.sweeps);
     if (!o.quiet && ::isatty(STDERR_FILENO)) options.on_progress = draw_progress;
     report = batch::run_batch(plan, options);
@@ -111,8 +135,8 @@ int run(const BatchOptionsCli& o) {
   for (const auto& r : report.rows) {
     if (r.ok()) continue;
     if (++failed <= 20)
-      std::cerr << "  " << r.id << " " << r.scene << " on " << r.plant << ": " << r.outcome
-                << (r.reason.empty() ? "" : ": " + r.reason) << "\n";
+      std::cerr << "  " << r.id << " " << printable(r.scene) << " on " << r.plant << ": " << r.outcome
+                << (r.reason.empty() ? "" : ": " + printable(r.reason)) << "\n";
   }
   if (failed > 20) std::cerr << "  ... and " << failed - 20 << " more (see results.csv)\n";
 
@@ -134,6 +158,8 @@ int run(const BatchOptionsCli& o) {
       std::cerr << "trike: not writing " << o.write_bounds << ": " << failed << " rows failed\n";
       return kExitRunsFailed;
     }
+    const std::filesystem::path parent = std::filesystem::path(o.write_bounds).parent_path();
+    if (!parent.empty()) std::filesystem::create_directories(parent);
     write_file_atomically(o.write_bounds,
                           batch::bounds_toml(report.rows, "Regression bounds for trike batch, measured " + utc_now() + "."));
     std::cout << "bounds: " << report.rows.size() << " rows -> " << o.write_bounds << std::endl;

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "cli/run_support.hpp"
+#include "recording/output_path.hpp"
 #include "render/renderer.hpp"
 #include "scene/input_error.hpp"
 #include "scene/scene_loader.hpp"
@@ -157,7 +158,7 @@ std::string fmt(const nlohmann::json& v, int precision = 3) {
 }
 
 void print_table(const nlohmann::json& j) {
-  std::cout << "compare " << j["scene"].get<std::string>() << "\n";
+  std::cout << "compare " << printable(j["scene"].get<std::string>()) << "\n";
   std::cout << std::left << std::setw(8) << "plant" << std::setw(10) << "outcome" << std::setw(10) << "reach_s"
             << std::setw(10) << "path_m" << std::setw(12) << "clearance_m" << "\n";
   for (const auto& name : j["plants"]) {
@@ -200,8 +201,13 @@ void compare(const CompareOptions& o) {
     const render::OutputKind kind = render::output_kind(*video);
     if (kind != render::OutputKind::Mp4 && kind != render::OutputKind::Gif)
       throw InputError("--video " + o.video + ": expected a .mp4 or .gif file");
+    check_output_file("--video", o.video, /*create_parents=*/true);
+    check_not_an_input("--video", o.video, {o.scene_path});
   }
   check_output_dir(o.out_dir);
+  for (const auto& name : plants) check_output_dir((std::filesystem::path(o.out_dir) / name).string(), {o.scene_path});
+  for (const char* name : {"compare.json", "compare.png"})
+    check_not_an_input("--out", (std::filesystem::path(o.out_dir) / name).string(), {o.scene_path});
 
   std::map<std::string, RunResult> results;
   for (const auto& name : plants) {
@@ -242,6 +248,7 @@ void compare(const CompareOptions& o) {
 
   // Figures come from the recorded runs, never from rerunning physics.
   if (o.figure || video) {
+    if (video && video->has_parent_path()) std::filesystem::create_directories(video->parent_path());
     const render::CompareFigures written = render::write_compare_figures(o.out_dir, video, render_options);
     std::cout << "figure: " << written.figure.string() << "\n";
     if (written.video) std::cout << "video: " << written.video->string() << "\n";

@@ -9,6 +9,7 @@
 
 #include "export/mjcf_export.hpp"
 #include "export/urdf_export.hpp"
+#include "recording/output_path.hpp"
 #include "recording/text_format.hpp"
 #include "scene/input_error.hpp"
 #include "scene/scene_loader.hpp"
@@ -21,23 +22,6 @@ struct ExportOptionsCli {
   std::string format;
   std::string out;
 };
-
-// --out FILE must name a file (not a directory) whose nearest existing
-// ancestor is a directory; missing directories are created, as `trike run`
-// creates its --out.
-void check_output_file(const std::string& path) {
-  namespace fs = std::filesystem;
-  if (path.empty()) throw InputError("--out: expected a file path, got an empty string");
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) throw InputError("--out: " + path + " is a directory; expected a file");
-  if (fs::exists(path, ec) && !fs::is_regular_file(path, ec))
-    throw InputError("--out: " + path + " exists and is not a regular file");
-  for (fs::path up = fs::path(path).parent_path(); !up.empty(); up = up.parent_path()) {
-    if (!fs::exists(up, ec)) continue;
-    if (!fs::is_directory(up, ec)) throw InputError("--out: " + path + ": " + up.string() + " is not a directory");
-    break;
-  }
-}
 
 // The URDF of the obstacles goes beside the robot's: robot.urdf -> robot_obstacles.urdf.
 std::string obstacles_path(const std::string& robot_path) {
@@ -66,7 +50,11 @@ void export_scene(const ExportOptionsCli& o) {
       what += "; " + files.back().first + ": URDF of " + obstacles_phrase(scene.obstacles.size());
     }
   }
-  for (const auto& [path, content] : files) check_output_file(path);
+  // Missing directories are created, as `trike run` creates its --out.
+  for (const auto& [path, content] : files) {
+    check_output_file("--out", path, /*create_parents=*/true);
+    check_not_an_input("--out", path, {o.scene_path});
+  }
   for (const auto& [path, content] : files) {
     try {
       const std::filesystem::path parent = std::filesystem::path(path).parent_path();

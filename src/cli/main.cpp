@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -16,6 +17,7 @@
 #include "cli/replay_command.hpp"
 #include "cli/run_command.hpp"
 #include "cli/run_support.hpp"
+#include "recording/output_path.hpp"
 #include "scene/input_error.hpp"
 #include "scene/scene_loader.hpp"
 
@@ -52,6 +54,13 @@ int main(int argc, char** argv) {
     return kExitBadInput;
   } catch (const trike::InputError& e) {
     std::cerr << "trike: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // Every path trike touches comes from the command line or a file the
+    // user gave: a path the file system refuses (a name over 255 bytes, a
+    // symlink loop, a permission) is bad input, named. The checks before
+    // each command's work catch these first; this is the net behind them.
+    std::cerr << "trike: error: " << trike::printable(e.path1().string()) << ": " << e.code().message() << "\n";
     return kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << "trike: internal error: " << e.what() << "\n";

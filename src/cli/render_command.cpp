@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 
+#include "recording/output_path.hpp"
 #include "render/renderer.hpp"
 
 namespace trike::cli {
@@ -53,7 +54,10 @@ void render(const RenderOptionsCli& o) {
   options.backend = render::parse_backend(o.gl);
   options.time_s = o.time_s;
   render::validate(options);
-  render::output_kind(o.out);
+  if (render::output_kind(o.out) == render::OutputKind::PngFrames)
+    check_output_directory("--out", o.out);
+  else
+    check_output_file("--out", o.out, /*create_parents=*/false);
   const std::vector<render::RunTrack> runs = render::load_runs(o.run_dir);
   ProgressBar bar;
   const int frames = render::render_to(runs, o.out, options, [&](int done, int total) { bar(done, total); });

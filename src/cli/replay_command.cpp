@@ -20,7 +20,7 @@ void replay(const ReplayOptionsCli& o) {
   // Everything that can be wrong with the input is checked before --out is touched.
   const Scene scene = load_scene(o.scene_path);
   const CommandSchedule schedule = read_command_file(o.commands_path);
-  check_output_dir(o.out_dir);
+  check_output_dir(o.out_dir, {o.scene_path, o.commands_path});
   std::unique_ptr<Plant> plant = make_plant(o.plant, scene);
   std::unique_ptr<ObstacleSensor> sensor = make_sensor(scene);
 

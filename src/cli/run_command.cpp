@@ -18,7 +18,7 @@ struct RunOptionsCli {
 void run(const RunOptionsCli& o) {
   // Everything that can be wrong with the input is checked before --out is touched.
   const Scene scene = load_scene(o.scene_path);
-  check_output_dir(o.out_dir);
+  check_output_dir(o.out_dir, {o.scene_path});
   std::unique_ptr<Plant> plant = make_plant(o.plant, scene);
   std::unique_ptr<ObstacleSensor> sensor = make_sensor(scene);
   ThesisController controller = make_controller(scene);

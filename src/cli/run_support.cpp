@@ -4,23 +4,21 @@
 #include <iomanip>
 #include <sstream>
 
+#include "recording/output_path.hpp"
 #include "scene/input_error.hpp"
 
 namespace trike::cli {
 
-void check_output_dir(const std::string& out_dir) {
-  namespace fs = std::filesystem;
-  if (out_dir.empty()) throw InputError("--out: expected a directory path, got an empty string");
-  std::error_code ec;
-  const auto status = fs::status(out_dir, ec);
-  if (fs::exists(status) && !fs::is_directory(status))
-    throw InputError("--out: " + out_dir + " exists and is not a directory");
+void check_output_dir(const std::string& out_dir, const std::vector<std::string>& inputs) {
+  check_output_directory("--out", out_dir);
+  for (const char* name : {"trajectory.csv", "summary.json", "scene.toml"})
+    check_not_an_input("--out", (std::filesystem::path(out_dir) / name).string(), inputs);
 }
 
 std::string one_line_summary(const Scene& scene, const RunSummary& s, const std::string& out_dir) {
   std::ostringstream o;
   o.precision(4);
-  o << scene.name << " on " << s.plant << ": " << to_string(s.outcome);
+  o << printable(scene.name) << " on " << s.plant << ": " << to_string(s.outcome);
   // Times to the control period's resolution (10 ms in the thesis scenes).
   const double t = s.reach_time_s ? *s.reach_time_s : s.simulated_time_s;
   o << " at t = " << std::fixed << std::setprecision(2) << t << std::defaultfloat << std::setprecision(4) << " s";
@@ -30,7 +28,7 @@ std::string one_line_summary(const Scene& scene, const RunSummary& s, const std:
   o << "; max |tau_1| " << s.max_abs_drive_torque_Nm << " N m";
   o << "; " << s.steps << " steps";
   if (s.reason) o << " (" << *s.reason << ")";
-  o << " -> " << out_dir;
+  o << " -> " << printable(out_dir);
   return o.str();
 }
 

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "runner/runner.hpp"
 
@@ -15,8 +16,10 @@ inline constexpr int kExitRan = 0;         // the run happened, whatever its out
 inline constexpr int kExitInternal = 1;    // internal failure
 inline constexpr int kExitBadInput = 2;    // bad input or usage
 
-// --out must be a directory or not exist yet. Throws InputError; creates nothing.
-void check_output_dir(const std::string& out_dir);
+// --out must be a writable directory or one that can be made, and the run's
+// files in it (trajectory.csv, summary.json, scene.toml) must not be any of
+// `inputs`. Throws InputError naming the path; creates nothing.
+void check_output_dir(const std::string& out_dir, const std::vector<std::string>& inputs = {});
 
 // "fig5_4b on thesis: reached at t = 77.2 s; path 14.3 m; min clearance 0.41 m; 7721 steps; -> out/".
 std::string one_line_summary(const Scene& scene, const RunSummary& summary, const std::string& out_dir);

@@ -2,6 +2,7 @@
 # atomic file writes. Uses the runner's record types (header-only).
 add_library(trike_recording
   text_format.cpp
+  output_path.cpp
   trajectory_csv.cpp
   summary_json.cpp
   scene_toml.cpp
