@@ -29,6 +29,7 @@ struct BadInput {
   std::vector<std::string> args, expect;
   std::string out = "out";
   std::vector<std::pair<std::string, std::string>> files;
+  std::vector<std::pair<std::string, std::string>> symlinks;  // name -> target
   struct Repeat {
     std::string file, head, body;
     long long times = 0;
@@ -58,6 +59,9 @@ std::vector<BadInput> load_cases() {
     c.out = t["out"].value_or(std::string("out"));
     if (const toml::table* f = t["files"].as_table())
       for (const auto& [name, text] : *f) c.files.emplace_back(std::string(name.str()), text.value_or(std::string()));
+    if (const toml::table* l = t["symlinks"].as_table())
+      for (const auto& [name, target] : *l)
+        c.symlinks.emplace_back(std::string(name.str()), target.value_or(std::string()));
     if (const toml::table* r = t["repeat"].as_table())
       c.repeat = BadInput::Repeat{(*r)["file"].value_or(std::string()), (*r)["head"].value_or(std::string()),
                                   (*r)["body"].value_or(std::string()), (*r)["times"].value_or(0LL)};
@@ -107,6 +111,7 @@ TEST_P(BadInputTest, ExitsTwoWithALocatedMessageAndWritesNothing) {
     fs::create_directories((dir / name).parent_path());
     std::ofstream(dir / name, std::ios::binary) << text;
   }
+  for (const auto& [name, target] : c.symlinks) fs::create_symlink(target, dir / name);
   if (c.repeat) {
     std::ofstream f(dir / c.repeat->file, std::ios::binary);
     f << c.repeat->head;
@@ -122,7 +127,8 @@ TEST_P(BadInputTest, ExitsTwoWithALocatedMessageAndWritesNothing) {
 
   EXPECT_EQ(status, 2) << err;
   for (const auto& piece : c.expect) EXPECT_NE(err.find(piece), std::string::npos) << "missing '" << piece << "' in\n" << err;
-  EXPECT_FALSE(fs::exists(dir / c.out)) << c.out << " was written";
+  std::error_code ec;  // an `out` through a symlink loop cannot exist
+  EXPECT_FALSE(fs::exists(dir / c.out, ec)) << c.out << " was written";
   EXPECT_EQ(read_file(dir / "stdout.txt"), "") << "bad input printed a result";
   fs::remove_all(dir);
 }

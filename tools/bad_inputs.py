@@ -29,6 +29,8 @@ def run_case(trike, good, case, index):
         for name, text in case.get("files", {}).items():
             (d / name).parent.mkdir(parents=True, exist_ok=True)
             (d / name).write_text(text)
+        for name, target in case.get("symlinks", {}).items():
+            (d / name).symlink_to(target)
         if "repeat" in case:
             r = case["repeat"]
             (d / r["file"]).write_text(r["head"] + r["body"] * r["times"])

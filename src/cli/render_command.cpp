@@ -54,6 +54,7 @@ void render(const RenderOptionsCli& o) {
   options.backend = render::parse_backend(o.gl);
   options.time_s = o.time_s;
   render::validate(options);
+  check_resolvable("--out", o.out);
   if (render::output_kind(o.out) == render::OutputKind::PngFrames)
     check_output_directory("--out", o.out);
   else

@@ -40,7 +40,7 @@ void probe_writable(const std::string& option, const std::string& path, const fs
 
 // The nearest existing ancestor of `p` (or `p` itself) must be a writable
 // directory; ancestors that do not exist yet are what create_directories makes.
-void check_creatable(const std::string& option, const std::string& path, const fs::path& p) {
+void check_creatable(const std::string& option, const std::string& path, const fs::path& p, bool p_is_path) {
   fs::path at = p;
   while (true) {
     const fs::path here = at.empty() ? fs::path(".") : at;
@@ -49,7 +49,7 @@ void check_creatable(const std::string& option, const std::string& path, const f
     if (!not_found(status)) {
       if (ec) refuse(option, path, "cannot resolve " + printable(here.string()) + " (" + ec.message() + ")");
       if (!fs::is_directory(status)) {
-        if (here == p) throw InputError(option + ": " + printable(path) + " exists and is not a directory");
+        if (here == p && p_is_path) throw InputError(option + ": " + printable(path) + " exists and is not a directory");
         refuse(option, path, printable(here.string()) + " is not a directory");
       }
       probe_writable(option, path, here);
@@ -80,12 +80,19 @@ void check_path_length(const std::string& option, const std::string& path) {
   }
 }
 
+void check_resolvable(const std::string& option, const std::string& path) {
+  check_path_length(option, path);
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (!not_found(status) && ec) refuse(option, path, "cannot resolve it (" + ec.message() + ")");
+}
+
 void check_output_directory(const std::string& option, const std::string& path) {
   check_path_length(option, path);
   // "out/" and "out" are the same directory; parent_path("out/") would be "out".
   std::string trimmed = path;
   while (trimmed.size() > 1 && trimmed.back() == '/') trimmed.pop_back();
-  check_creatable(option, path, fs::path(trimmed));
+  check_creatable(option, path, fs::path(trimmed), true);
 }
 
 void check_output_file(const std::string& option, const std::string& path, bool create_parents) {
@@ -103,7 +110,7 @@ void check_output_file(const std::string& option, const std::string& path, bool 
   }
   const fs::path parent = p.parent_path();
   if (create_parents) {
-    check_creatable(option, path, parent.empty() ? fs::path(".") : parent);
+    check_creatable(option, path, parent.empty() ? fs::path(".") : parent, false);
     return;
   }
   const fs::path dir = parent.empty() ? fs::path(".") : parent;

@@ -17,6 +17,10 @@ namespace trike {
 // (255) bytes, the whole path less than PATH_MAX (4096) bytes.
 void check_path_length(const std::string& option, const std::string& path);
 
+// The path's length is within those limits and resolving it meets no error
+// but "does not exist" (no symlink loop, no permission refused).
+void check_resolvable(const std::string& option, const std::string& path);
+
 // `path` is a directory we can write in, or one that create_directories can
 // make: its nearest existing ancestor is a writable directory, reached
 // without a symlink loop or a regular file on the way.
