@@ -361,8 +361,11 @@ BatchReport run_batch(const BatchPlan& plan, const BatchOptions& options) {
   check_out_dir(options.out_dir, manifest);
   remove_stale_temporaries_of(options.out_dir, manifest);
 
-  fs::create_directories(fs::path(options.out_dir) / "runs");
+  // batch.json before anything else in DIR: a batch killed at any moment
+  // leaves DIR empty or holding its manifest, so --resume accepts it.
+  fs::create_directories(options.out_dir);
   write_file_atomically((fs::path(options.out_dir) / "batch.json").string(), manifest.dump(2) + "\n");
+  fs::create_directories(fs::path(options.out_dir) / "runs");
 
   // The pairs to run, in plan order; each run's scene.toml written up front
   // (once per run, so that workers never write the same file).
@@ -449,8 +452,9 @@ BatchReport merge_batches(const std::vector<std::string>& shard_dirs, const std:
   manifest["shard"] = {{"index", 0}, {"count", 1}};
   check_out_dir(out_dir, manifest);
   remove_stale_temporaries_of(out_dir, manifest);
-  fs::create_directories(fs::path(out_dir) / "runs");
+  fs::create_directories(out_dir);  // batch.json first, as in run_batch
   write_file_atomically((fs::path(out_dir) / "batch.json").string(), manifest.dump(2) + "\n");
+  fs::create_directories(fs::path(out_dir) / "runs");
 
   // A run's scene.toml is (re)copied whenever it is missing or not the size
   // of the shard's: a merge killed during an earlier, non-atomic copy left an
