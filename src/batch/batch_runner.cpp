@@ -144,7 +144,12 @@ void check_out_dir(const std::string& out_dir, const nlohmann::json& manifest) {
   std::error_code ec;
   if (!fs::exists(out_dir, ec)) return;
   if (!fs::is_directory(out_dir, ec)) throw InputError("--out: " + out_dir + " exists and is not a directory");
-  if (fs::is_empty(out_dir, ec)) return;
+  // Empty, or holding only the writability probe of a process killed
+  // inside check_output_directory.
+  bool empty = true;
+  for (const fs::directory_entry& e : fs::directory_iterator(out_dir, ec))
+    if (e.path().filename().string().rfind(".trike-write-probe.", 0) != 0) empty = false;
+  if (empty && !ec) return;
   const std::optional<nlohmann::json> existing = read_manifest(out_dir);
   if (!existing)
     throw InputError("--out: " + out_dir + " is not empty and holds no batch (no readable batch.json); give a new directory");

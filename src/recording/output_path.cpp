@@ -31,7 +31,10 @@ bool not_found(const fs::file_status& status) { return status.type() == fs::file
 void probe_writable(const std::string& option, const std::string& path, const fs::path& dir) {
   const fs::path probe = dir / (".trike-write-probe." + std::to_string(static_cast<long long>(::getpid())));
   if (::mkdir(probe.c_str(), 0700) != 0) {
-    if (errno == EEXIST) return;
+    if (errno == EEXIST) {  // left by a killed process of the same PID
+      ::rmdir(probe.c_str());
+      return;
+    }
     const std::string why = std::strerror(errno);
     refuse(option, path, "cannot create files in " + printable(dir.string()) + " (" + why + ")");
   }
