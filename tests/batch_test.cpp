@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <map>
 #include <set>
@@ -154,6 +155,19 @@ TEST(SweepPlan, RangesExpandAsWritten) {
   EXPECT_EQ(plan.runs.back().scene->steering.mode, SteeringMode::Realistic);
   EXPECT_EQ(plan.runs.back().scene->attraction.stiffness_N_per_m, 1.5);
   EXPECT_EQ(plan.runs.back().scene->repulsion.damping_Ns_per_m, 0.75);
+}
+
+TEST(SweepPlan, SceneFilesCountTowardsTheRunLimitBeforeAnyIsRead) {
+  // 100 001 names of a file that does not exist: refused for their number,
+  // not for the first unreadable file (nor after reading 10^5 of them).
+  const std::vector<std::string> scenes(kMaxBatchRuns + 1, "no/such/scene.toml");
+  try {
+    (void)plan_batch(scenes, {});
+    ADD_FAILURE() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("100001 scene files; the limit is 100000 runs"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(SweepPlan, IdsAreUniqueStableAndResolvedScenesReload) {
@@ -302,6 +316,57 @@ TEST(BatchRun, IdenticalForAnyJobsAndShardsMerged) {
   // Every run directory reproduces alone: its scene.toml loads.
   for (const BatchRun& run : plan.runs)
     EXPECT_NO_THROW(load_scene((f.dir / "merged" / "runs" / run.id / "scene.toml").string())) << run.id;
+}
+
+TEST(BatchMerge, CorruptShardsAreInputErrorsNamingTheFile) {
+  // One shard of one run on thesis and bullet, then copies of it, each with
+  // one file corrupted as a disk error or a hand edit would: each merge must
+  // refuse with an InputError naming that file, and write no results.csv.
+  const Fixture f = make_fixture("corrupt");
+  const BatchPlan plan = plan_batch({(f.dir / "short.toml").string()}, {});
+  BatchOptions o = options_for(f.dir / "shard");
+  o.plants = {"thesis", "bullet"};
+  run_batch(plan, o);
+  const std::string id = plan.runs[0].id;
+  const auto corrupted = [&](const std::string& name, const fs::path& file,
+                             const std::function<std::string(std::string)>& edit) {
+    const fs::path shard = f.dir / name;
+    fs::copy(f.dir / "shard", shard, fs::copy_options::recursive);
+    const fs::path target = shard / file;
+    const std::string text = edit(read(target));
+    fs::remove(target);  // a hard link may share the original's contents
+    write(target, text);
+    try {
+      merge_batches({shard.string()}, (f.dir / (name + "_merged")).string());
+      ADD_FAILURE() << name << ": expected an InputError";
+    } catch (const InputError& e) {
+      // The shard's file, or (for trajectories, read after linking) its copy under the merge's --out.
+      const std::string named = file.filename() == "trajectory.csv" ? file.string() : target.string();
+      EXPECT_NE(std::string(e.what()).find(named), std::string::npos) << name << ": " << e.what();
+    }
+    EXPECT_FALSE(fs::exists(f.dir / (name + "_merged") / "results.csv")) << name;
+  };
+  const auto replace = [](const std::string& from, const std::string& to) {
+    return [from, to](std::string text) {
+      const auto at = text.find(from);
+      EXPECT_NE(at, std::string::npos) << from;
+      if (at != std::string::npos) text.replace(at, from.size(), to);
+      return text;
+    };
+  };
+  // An out-of-range run index in batch.json (ended in an uncaught exception, exit 1).
+  corrupted("index", "batch.json", replace("\"index\": 0", "\"index\": 7"));
+  // steps = 1e300 in a marker (became -2147483648 in results.csv).
+  corrupted("steps", fs::path("runs") / id / "thesis" / "result.json", [](std::string text) {
+    nlohmann::json j = nlohmann::json::parse(text);
+    j["steps"] = 1e300;
+    return j.dump();
+  });
+  // An inf cell in a trajectory (an infinite deviation from Bullet reached results.csv).
+  corrupted("inf", fs::path("runs") / id / "thesis" / "trajectory.csv", [](std::string text) {
+    const auto row = text.find('\n') + 1;  // the first row's t_s, x_m
+    return text.substr(0, row) + "0,inf" + text.substr(text.find(',', text.find(',', row) + 1));
+  });
 }
 
 TEST(BatchRun, ResumeRerunsOnlyWhatWasNotComplete) {

@@ -138,6 +138,24 @@ TEST(TrappedDetector, FlagsTooLittleProgressOverTheWindow) {
   EXPECT_TRUE(trapped);
 }
 
+TEST(TrappedDetector, NeverBeforeTheWindowHasPassedWhateverThePeriod) {
+  // The rule needs t >= window_s (20 s). A period of 40 s (or 41 s, whose
+  // window rounds to zero periods) must not flag the first sample, t = 0;
+  // at 15 s (window 1.33 periods) the first possible trap is t = 30 s, not 15 s.
+  for (const double dt : {15.0, 25.0, 40.0, 41.0, 1000.0}) {
+    TrappedDetector d({20.0, 0.05}, dt);
+    double t = 0.0;
+    double first_trap_s = -1.0;
+    for (int k = 0; k < 10 && first_trap_s < 0.0; ++k, t += dt)
+      if (d.push(5.0)) first_trap_s = t;
+    EXPECT_GE(first_trap_s, 20.0) << "dt = " << dt;
+  }
+  // At the usual 0.01 s the window stays 2000 periods: trapped exactly at t = 20 s.
+  TrappedDetector usual({20.0, 0.05}, 0.01);
+  for (int k = 0; k < 2000; ++k) EXPECT_FALSE(usual.push(5.0)) << k;
+  EXPECT_TRUE(usual.push(5.0));
+}
+
 // A plant whose CM follows a prescribed path p(t) with heading h(t), whatever
 // it is told, so that the runner's classification can be checked against
 // times worked by hand. It integrates nothing: state(t_k) = path(k dt).
@@ -421,6 +439,14 @@ TEST(CommandFile, ErrorsNameTheFileAndRow) {
       {"cmd.csv:3:", "row 2", "drive_torque_Nm", "expected a number", "abc"});
   has(parse_error("t_s,drive_torque_Nm,steer_cmd_rad\n0,1,0\n0.1,,0\n"), {"cmd.csv:3:", "expected a number"});
   has(parse_error("t_s,drive_torque_Nm,steer_cmd_rad\n0,1\n"), {"cmd.csv:2:", "steer_cmd_rad", "missing"});
+}
+
+TEST(CommandFile, AcceptsAByteOrderMarkAsSceneFilesDo) {
+  // Spreadsheets save CSV with a UTF-8 BOM; the header's first name must still be t_s.
+  const CommandSchedule s = parse("\xEF\xBB\xBFt_s,drive_torque_Nm,steer_cmd_rad\n0,1.5,0\n1,0,0.25\n");
+  ASSERT_EQ(s.rows().size(), 2u);
+  EXPECT_EQ(s.at(0.0).drive_torque_Nm, 1.5);
+  EXPECT_EQ(s.at(1.0).steer_cmd_rad, 0.25);
 }
 
 TEST(CommandFile, ATrajectoryIsACommandFileWithTheSameActuation) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <toml++/toml.h>
@@ -160,6 +161,10 @@ toml::array expand_range(const std::string& file, const toml::table& t, const st
   const bool has_count = t.contains("count"), has_step = t.contains("step");
   if (has_count == has_step) fail(file, t.source(), key, "a range needs exactly one of count and step");
   bool integral = t.get("from")->is_integer() && t.get("to")->is_integer();
+  // to - from must be finite, or every value of the range is inf or nan.
+  if (!std::isfinite(to - from))
+    fail(file, t.source(), key, "the range from " + format_double(from) + " to " + format_double(to) +
+                                    " overflows a double (to - from is infinite)");
   std::vector<double> values;
   if (has_count) {
     const toml::node& c = *t.get("count");
@@ -181,6 +186,16 @@ toml::array expand_range(const std::string& file, const toml::table& t, const st
     for (long long k = 0; k <= static_cast<long long>(n); ++k) values.push_back(from + static_cast<double>(k) * step);
   }
   for (double v : values) integral = integral && v == std::floor(v);
+  // Integral values are computed in doubles, which hold every integer up to
+  // 2^53 exactly; beyond it they are rounded (and beyond 2^63 they do not fit
+  // an int64 at all), so such a range is refused rather than wrapped round.
+  constexpr double kExactIntegers = 9007199254740992.0;  // 2^53
+  if (integral)
+    for (double v : values)
+      if (std::abs(v) > kExactIntegers)
+        fail(file, t.source(), key,
+             "an integer range must lie within +-2^53 (9007199254740992), where every value is exact; got " +
+                 format_double(v) + " (list such values instead)");
   toml::array out;
   for (double v : values) {
     if (integral)
@@ -210,7 +225,21 @@ void collect_axes(const std::string& file, const toml::table& table, const std::
 }
 
 // [random_obstacles] after the run's overrides, read into a field.
-RandomObstacleField read_field(const std::string& file, const toml::table& t, const Vec2& start_m, const Vec2& goal_m) {
+// `base_obstacles` is the number of obstacles the scene has without the field:
+// the two together must stay within the scene limit.
+std::string field_count_issue(long long count, std::size_t base_obstacles) {
+  if (count < 0 || count > static_cast<long long>(kMaxObstacles))
+    return "expected an integer in [0, " + std::to_string(kMaxObstacles) + "] (the scene limit of obstacles), got " +
+           std::to_string(count);
+  if (static_cast<std::size_t>(count) + base_obstacles > kMaxObstacles)
+    return std::to_string(count) + " circles and the base scene's " + std::to_string(base_obstacles) +
+           " obstacles make " + std::to_string(static_cast<std::size_t>(count) + base_obstacles) +
+           "; the limit is " + std::to_string(kMaxObstacles) + " obstacles";
+  return "";
+}
+
+RandomObstacleField read_field(const std::string& file, const toml::table& t, const Vec2& start_m, const Vec2& goal_m,
+                               std::size_t base_obstacles) {
   const std::string p = "random_obstacles.";
   RandomObstacleField f;
   const toml::node* count = t.get("count");
@@ -220,6 +249,8 @@ RandomObstacleField read_field(const std::string& file, const toml::table& t, co
     fail(file, count->source(), p + "count",
          "expected an integer in [0, " + std::to_string(kMaxObstacles) + "] (the scene limit of obstacles), got " +
              format_value(*count));
+  if (const std::string issue = field_count_issue(count->as_integer()->get(), base_obstacles); !issue.empty())
+    fail(file, count->source(), p + "count", issue);
   f.count = static_cast<int>(count->as_integer()->get());
   auto range = [&](const toml::node* n, const std::string& key, bool positive) -> Range {
     const toml::array* a = n ? n->as_array() : nullptr;
@@ -230,6 +261,10 @@ RandomObstacleField read_field(const std::string& file, const toml::table& t, co
     return r;
   };
   f.radius_m = range(t.get("radius_m"), "radius_m", true);
+  // The circles are scene obstacles: within the scene's range of lengths and coordinates.
+  if (f.radius_m.hi > kMaxCoordinate_m)
+    fail(file, t.get("radius_m")->source(), p + "radius_m",
+         "expected radii <= " + std::to_string(static_cast<long long>(kMaxCoordinate_m)) + " m (the scene limit)");
   if (const toml::node* k = t.get("keep_out_m")) {
     f.keep_out_m = number_of(file, *k, p + "keep_out_m");
     if (f.keep_out_m < 0.0) fail(file, k->source(), p + "keep_out_m", "expected a distance >= 0");
@@ -244,6 +279,10 @@ RandomObstacleField read_field(const std::string& file, const toml::table& t, co
                  nearest_valid_name(std::string(k.str()), {"x", "y"}) + "'? (valid keys: x, y)");
     f.area_x_m = range(at->get("x"), "area.x", false);
     f.area_y_m = range(at->get("y"), "area.y", false);
+    for (const auto& [key, r] : {std::pair<const char*, Range>{"x", f.area_x_m}, {"y", f.area_y_m}})
+      if (std::abs(r.lo) > kMaxCoordinate_m || std::abs(r.hi) > kMaxCoordinate_m)
+        fail(file, at->get(key)->source(), p + "area." + key,
+             "expected coordinates within +-" + std::to_string(static_cast<long long>(kMaxCoordinate_m)) + " m (the scene limit)");
   } else {
     f.area_x_m = Range{std::min(start_m.x(), goal_m.x()), std::max(start_m.x(), goal_m.x())};
     f.area_y_m = Range{std::min(start_m.y(), goal_m.y()), std::max(start_m.y(), goal_m.y())};
@@ -262,6 +301,7 @@ struct Sweep {
   Scene base_scene;
   std::vector<Axis> axes;                 // sorted by key
   std::optional<toml::table> random;      // [random_obstacles] without seeds/fields
+  std::size_t max_obstacles_per_run = 0;  // base obstacles plus the largest random count
 };
 
 Sweep read_sweep(const std::string& file) {
@@ -323,15 +363,24 @@ Sweep read_sweep(const std::string& file) {
       if (!fields->is_integer() || fields->as_integer()->get() < 1 || fields->as_integer()->get() > 1000000)
         fail(file, fields->source(), "random_obstacles.fields", "expected an integer in [1, 1000000]");
       const int64_t first = t->contains("seed") && t->get("seed")->is_integer() ? t->get("seed")->as_integer()->get() : 1;
+      // The seeds are first, first + 1, ..., first + fields - 1: none may pass INT64_MAX.
+      if (first > std::numeric_limits<int64_t>::max() - (fields->as_integer()->get() - 1))
+        fail(file, fields->source(), "random_obstacles.fields",
+             "the seeds " + std::to_string(first) + " + 0 .. " + std::to_string(fields->as_integer()->get() - 1) +
+                 " pass the largest integer, 2^63 - 1; give a smaller seed");
       toml::array a;
       for (int64_t k = 0; k < fields->as_integer()->get(); ++k) a.push_back(first + k);
       s.axes.push_back(Axis{"random_obstacles.seed", a, fields->source()});
     }
     // Checked once as written (the first field), so a malformed table is bad input.
     // (The original table, not the copy: copies lose their source positions.)
-    (void)read_field(file, *t, s.base_scene.start_position_m, s.base_scene.goal_position_m);
+    (void)read_field(file, *t, s.base_scene.start_position_m, s.base_scene.goal_position_m,
+                     s.base_scene.obstacles.size());
     s.random = field;
   }
+  s.max_obstacles_per_run = s.base_scene.obstacles.size();
+  if (s.random && s.random->contains("count") && s.random->get("count")->is_integer())
+    s.max_obstacles_per_run += static_cast<std::size_t>(s.random->get("count")->as_integer()->get());
   std::sort(s.axes.begin(), s.axes.end(), [](const Axis& a, const Axis& b) { return a.key < b.key; });
   // The run list is the product of the axes' lengths: bounded before any run is resolved.
   std::size_t total_runs = 1;
@@ -350,6 +399,16 @@ Sweep read_sweep(const std::string& file) {
   for (const Axis& axis : s.axes) {
     if (axis.key.rfind(kRandomPrefix, 0) == 0) {
       if (!s.random) fail(file, axis.region, "axes." + axis.key, "the sweep has no [random_obstacles] table");
+      // Every count of the axis, with the base's obstacles, within the scene limit.
+      if (axis.key == "random_obstacles.count")
+        for (const auto& v : axis.values) {
+          if (!v.is_integer()) fail(file, axis.region, "axes." + axis.key, "expected integers");
+          if (const std::string issue = field_count_issue(v.as_integer()->get(), s.base_scene.obstacles.size());
+              !issue.empty())
+            fail(file, axis.region, "axes." + axis.key, issue);
+          s.max_obstacles_per_run = std::max(
+              s.max_obstacles_per_run, s.base_scene.obstacles.size() + static_cast<std::size_t>(v.as_integer()->get()));
+        }
       toml::table probe = *s.random;
       try {
         set_path(probe, axis.key.substr(std::string(kRandomPrefix).size()), *axis.values.get(0));
@@ -468,7 +527,8 @@ void resolve_sweep_runs(const Sweep& sweep, std::vector<PendingRun>& out) {
         std::ostringstream pre;
         pre << table;
         const Scene without = load_scene_from_string(pre.str(), kPendingSource);
-        const RandomObstacleField f = read_field(kPendingSource, *field, without.start_position_m, without.goal_position_m);
+        const RandomObstacleField f = read_field(kPendingSource, *field, without.start_position_m,
+                                                 without.goal_position_m, without.obstacles.size());
         std::vector<Obstacle> circles;
         try {
           circles = generate_obstacle_field(f, without.start_position_m, without.goal_position_m);
@@ -526,11 +586,21 @@ std::vector<SweepAxisPreview> sweep_axes(const std::string& sweep_path) {
 }
 
 BatchPlan plan_batch(const std::vector<std::string>& scene_paths, const std::vector<std::string>& sweep_paths) {
+  // The run limit counts scene files too, before any of them is read.
+  if (scene_paths.size() > kMaxBatchRuns)
+    throw InputError("batch: " + std::to_string(scene_paths.size()) + " scene files; the limit is " +
+                     std::to_string(kMaxBatchRuns) + " runs in one batch");
   std::vector<PendingRun> pending;
+  std::size_t total_obstacles = 0;  // summed over the batch's runs (every run is resolved in memory)
   for (const std::string& path : scene_paths) {
     PendingRun run;
     run.scene = load_scene(path);
     run.label = run.scene->name;
+    total_obstacles += run.scene->obstacles.size();
+    if (total_obstacles > kMaxBatchObstacles)
+      throw InputError(path + ": the batch's scene files hold more than " + std::to_string(kMaxBatchObstacles) +
+                       " obstacles in all; the limit is " + std::to_string(kMaxBatchObstacles) +
+                       " obstacles summed over the batch's runs");
     pending.push_back(std::move(run));
   }
   BatchPlan plan;
@@ -541,6 +611,14 @@ BatchPlan plan_batch(const std::vector<std::string>& scene_paths, const std::vec
     if (pending.size() + sweep_runs > kMaxBatchRuns)
       throw InputError(path + ": the batch would have " + std::to_string(pending.size() + sweep_runs) +
                        " runs with this sweep; the limit is " + std::to_string(kMaxBatchRuns) + " runs");
+    // Bounded before any run of the sweep is resolved: at most
+    // max_obstacles_per_run (<= kMaxObstacles) each, and sweep_runs <= kMaxBatchRuns.
+    total_obstacles += sweep_runs * sweep.max_obstacles_per_run;
+    if (total_obstacles > kMaxBatchObstacles)
+      throw InputError(path + ": the batch would hold up to " + std::to_string(total_obstacles) +
+                       " obstacles summed over its runs (" + std::to_string(sweep_runs) + " runs of up to " +
+                       std::to_string(sweep.max_obstacles_per_run) + " with this sweep); the limit is " +
+                       std::to_string(kMaxBatchObstacles));
     for (const Axis& a : sweep.axes)
       if (std::find(plan.axis_columns.begin(), plan.axis_columns.end(), a.key) == plan.axis_columns.end())
         plan.axis_columns.push_back(a.key);

@@ -46,6 +46,11 @@ namespace trike::batch {
 // Runs in one batch (scene files plus every sweep's product of axes), checked
 // before any run is resolved (scenes/README.md, "Limits").
 inline constexpr std::size_t kMaxBatchRuns = 100'000;
+// Obstacles summed over a batch's runs (base obstacles plus the largest
+// random field, per run), checked before any run is resolved: the plan holds
+// every resolved run in memory, about 275 bytes per obstacle, so this bounds
+// planning to about 1.4 GB (10^5 runs of 10^4 obstacles would be 275 GB).
+inline constexpr std::size_t kMaxBatchObstacles = 5'000'000;
 
 struct BatchRun {
   std::size_t index = 0;

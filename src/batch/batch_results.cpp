@@ -6,6 +6,8 @@
 #include <stdexcept>
 
 #include "recording/text_format.hpp"
+#include "scene/input_error.hpp"
+#include "scene/limits.hpp"
 
 namespace trike::batch {
 
@@ -21,6 +23,26 @@ template <class T>
 std::optional<T> optional_of(const nlohmann::json& j, const char* key) {
   if (!j.contains(key) || j.at(key).is_null()) return std::nullopt;
   return j.at(key).get<T>();
+}
+
+// A marker's number, checked before conversion: a marker may come from a
+// corrupt or hand-edited shard, and 1e300 steps converted to int is
+// undefined (it printed -2147483648).
+std::optional<double> finite_of(const nlohmann::json& j, const char* key, const std::string& path) {
+  if (!j.contains(key) || j.at(key).is_null()) return std::nullopt;
+  const nlohmann::json& v = j.at(key);
+  if (!v.is_number() || !std::isfinite(v.get<double>()))
+    throw InputError(path + ": " + key + ": expected a finite number or null, got " + v.dump());
+  return v.get<double>();
+}
+std::optional<int> steps_of(const nlohmann::json& j, const std::string& path) {
+  const std::optional<double> v = finite_of(j, "steps", path);
+  if (!v) return std::nullopt;
+  // At most one step per control period and one more (kMaxControlPeriods).
+  if (*v < 0.0 || *v > static_cast<double>(kMaxControlPeriods) + 1.0 || *v != std::floor(*v))
+    throw InputError(path + ": steps: expected an integer in [0, " + std::to_string(kMaxControlPeriods + 1) +
+                     "], got " + j.at("steps").dump());
+  return static_cast<int>(*v);
 }
 
 }  // namespace
@@ -105,6 +127,8 @@ std::optional<ResultRow> read_marker(const std::string& path, const std::string&
     const nlohmann::json j = nlohmann::json::parse(in);
     if (!j.value("complete", false) || j.at("id") != id || j.at("plant") != plant) return std::nullopt;
     ResultRow r;
+    if (!j.at("index").is_number_unsigned())
+      throw InputError(path + ": index: expected a run index >= 0, got " + j.at("index").dump());
     r.index = j.at("index").get<std::size_t>();
     r.id = id;
     r.plant = plant;
@@ -112,15 +136,15 @@ std::optional<ResultRow> read_marker(const std::string& path, const std::string&
     r.values = j.at("values").get<std::vector<std::string>>();
     r.outcome = j.at("outcome").get<std::string>();
     r.reason = j.at("reason").get<std::string>();
-    r.reach_time_s = optional_of<double>(j, "reach_time_s");
-    r.min_clearance_m = optional_of<double>(j, "min_clearance_m");
-    r.path_length_m = optional_of<double>(j, "path_length_m");
-    r.final_position_error_m = optional_of<double>(j, "final_position_error_m");
-    r.max_abs_drive_torque_Nm = optional_of<double>(j, "max_abs_drive_torque_Nm");
-    r.steps = optional_of<int>(j, "steps");
+    r.reach_time_s = finite_of(j, "reach_time_s", path);
+    r.min_clearance_m = finite_of(j, "min_clearance_m", path);
+    r.path_length_m = finite_of(j, "path_length_m", path);
+    r.final_position_error_m = finite_of(j, "final_position_error_m", path);
+    r.max_abs_drive_torque_Nm = finite_of(j, "max_abs_drive_torque_Nm", path);
+    r.steps = steps_of(j, path);
     r.expect_held = optional_of<bool>(j, "expect_held");
     r.expected_outcome = optional_of<std::string>(j, "expected_outcome");
-    r.wall_time_s = optional_of<double>(j, "wall_time_s");
+    r.wall_time_s = finite_of(j, "wall_time_s", path);
     return r;
   } catch (const nlohmann::json::exception&) {
     return std::nullopt;  // cut short or not ours: not complete
@@ -179,7 +203,12 @@ TrajectoryPoints read_trajectory_points(const std::string& path) {
     for (int i = 0; i <= last; ++i) {
       const std::size_t end = std::min(line.find(',', start), line.size());
       if (i == it || i == ix || i == iy) {
+        // Every cell finite: an "inf" in a shard's trajectory would otherwise
+        // become an infinite deviation in results.csv.
         const double v = std::stod(line.substr(start, end - start));
+        if (!std::isfinite(v))
+          throw InputError(path + ":" + std::to_string(p.t_s.size() + 2) + ": expected finite t_s, x_m and y_m, got '" +
+                           line.substr(start, end - start) + "'");
         (i == it ? t : i == ix ? x : y) = v;
       }
       start = end + 1;

@@ -54,6 +54,25 @@ std::optional<nlohmann::json> read_manifest(const std::string& dir) {
   }
 }
 
+// A shard's batch.json is untrusted at merge: runs[k] must carry index k (an
+// out-of-range index ended in an uncaught exception), and each marker read
+// for it the same index.
+void check_run_indices(const nlohmann::json& manifest, const std::string& dir) {
+  const std::string file = (fs::path(dir) / "batch.json").string();
+  const nlohmann::json& runs = manifest.at("runs");
+  if (!runs.is_array()) throw InputError(file + ": runs: expected an array");
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const nlohmann::json& run = runs[k];
+    if (!run.is_object() || !run.contains("index") || !run["index"].is_number_unsigned() ||
+        run["index"].get<std::size_t>() != k)
+      throw InputError(file + ": runs[" + std::to_string(k) + "].index: expected " + std::to_string(k) + ", got " +
+                       (run.is_object() && run.contains("index") ? run["index"].dump() : std::string("nothing")));
+    if (!run.contains("id") || !run["id"].is_string() || !run.contains("scene") || !run["scene"].is_string() ||
+        !run.contains("values") || !run["values"].is_array())
+      throw InputError(file + ": runs[" + std::to_string(k) + "]: expected id, scene and values");
+  }
+}
+
 // DIR must not exist, be empty, or hold the batch `manifest` describes.
 void check_out_dir(const std::string& out_dir, const nlohmann::json& manifest) {
   std::error_code ec;
@@ -237,6 +256,8 @@ std::vector<ResultRow> collect_rows(const std::string& out_dir, const nlohmann::
     std::optional<TrajectoryPoints> bullet_points;
     try {
       bullet_points = read_trajectory_points((run_dir(out_dir, id) / "bullet" / "trajectory.csv").string());
+    } catch (const InputError&) {
+      throw;  // a corrupt trajectory (from a shard): bad input
     } catch (const std::exception&) {
       continue;  // no trajectory to compare with: the columns stay empty
     }
@@ -247,6 +268,8 @@ std::vector<ResultRow> collect_rows(const std::string& out_dir, const nlohmann::
         const TrajectoryPoints points =
             read_trajectory_points((run_dir(out_dir, id) / rows[k].plant / "trajectory.csv").string());
         set_bullet_deviations(rows[k], points, *bullet_points, bullet_reach);
+      } catch (const InputError&) {
+        throw;
       } catch (const std::exception&) {
       }
     }
@@ -356,6 +379,7 @@ BatchReport merge_batches(const std::vector<std::string>& shard_dirs, const std:
     std::error_code ec;
     if (fs::exists(out_dir, ec) && fs::equivalent(dir, out_dir, ec))
       throw InputError("--merge: the output directory " + out_dir + " is one of the shards");
+    check_run_indices(*m, dir);
     manifests.push_back(*m);
   }
   nlohmann::json manifest = manifests.front();
@@ -372,7 +396,12 @@ BatchReport merge_batches(const std::vector<std::string>& shard_dirs, const std:
     for (const std::string& plant : plants) {
       if (read_marker(marker_path(out_dir, id, plant).string(), id, plant)) continue;  // merged before
       for (const std::string& dir : shard_dirs) {
-        if (!read_marker(marker_path(dir, id, plant).string(), id, plant)) continue;
+        const std::string marker = marker_path(dir, id, plant).string();
+        const std::optional<ResultRow> row = read_marker(marker, id, plant);
+        if (!row) continue;
+        if (row->index != all.back())
+          throw InputError(marker + ": index: expected " + std::to_string(all.back()) + " (the run's index in " +
+                           (fs::path(dir) / "batch.json").string() + "), got " + std::to_string(row->index));
         const fs::path scene = run_dir(out_dir, id) / "scene.toml";
         fs::create_directories(run_dir(out_dir, id));
         if (!fs::exists(scene)) fs::copy_file(run_dir(dir, id) / "scene.toml", scene);

@@ -1,5 +1,7 @@
 #include "runner/command_file.hpp"
 
+#include "scene/bounded_input.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -67,6 +69,16 @@ std::optional<double> parse_double(const std::string& text) {
   return v;
 }
 
+// A well-formed number that from_chars refuses as out of range (1e-400, 1e400).
+bool out_of_double_range(const std::string& text) {
+  double v = 0.0;
+  const char* first = text.data();
+  const char* last = text.data() + text.size();
+  if (first != last && *first == '+') ++first;
+  const auto r = std::from_chars(first, last, v);
+  return r.ec == std::errc::result_out_of_range && r.ptr == last;
+}
+
 }  // namespace
 
 CommandSchedule parse_command_csv(std::istream& in, const std::string& source_name) {
@@ -74,8 +86,17 @@ CommandSchedule parse_command_csv(std::istream& in, const std::string& source_na
   std::size_t line_number = 0;
   // Header: the first non-blank line.
   std::vector<std::string> header;
-  while (std::getline(in, line)) {
+  bool too_long = false;
+  const auto next_line = [&] {
+    if (!read_bounded_line(in, line, kMaxCommandLineBytes, too_long)) return false;
     ++line_number;
+    if (too_long)
+      throw InputError(source_name + ":" + std::to_string(line_number) + ": the line is longer than the limit of " +
+                       std::to_string(kMaxCommandLineBytes) + " bytes");
+    if (line_number == 1) drop_utf8_bom(line);  // as the scene loader accepts one
+    return true;
+  };
+  while (next_line()) {
     if (!blank(line)) {
       header = split(line);
       break;
@@ -96,8 +117,7 @@ CommandSchedule parse_command_csv(std::istream& in, const std::string& source_na
 
   std::vector<CommandRow> rows;
   std::size_t data_row = 0;
-  while (std::getline(in, line)) {
-    ++line_number;
+  while (next_line()) {
     if (blank(line)) continue;
     ++data_row;
     if (data_row > kMaxCommandRows)
@@ -113,6 +133,9 @@ CommandSchedule parse_command_csv(std::istream& in, const std::string& source_na
         throw InputError(where + "column '" + required[c] + "' is missing (the row has " +
                          std::to_string(cells.size()) + " cells, the header " + std::to_string(header.size()) + ")");
       const auto v = parse_double(cells[index[c]]);
+      if (!v && out_of_double_range(cells[index[c]]))
+        throw InputError(where + "column '" + required[c] + "': '" + cells[index[c]] +
+                         "' is out of the range of a double (it overflows or underflows)");
       if (!v) throw InputError(where + "column '" + required[c] + "': expected a number, got '" + cells[index[c]] + "'");
       if (!std::isfinite(*v))
         throw InputError(where + "column '" + required[c] + "': expected a finite number, got '" + cells[index[c]] + "'");
@@ -138,6 +161,7 @@ CommandSchedule read_command_file(const std::string& path) {
   const auto status = std::filesystem::status(path, ec);
   if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
     throw InputError(path + ": not a regular file (expected a command file, CSV)");
+  check_regular_file(path, kMaxCommandFileBytes, "command file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open the command file");
   return parse_command_csv(in, path);

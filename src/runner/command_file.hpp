@@ -5,6 +5,7 @@
 // command file. Between rows the command is held (zero-order hold); before the
 // first row's time the first row applies, after the last row the last one.
 
+#include <cstdint>
 #include <istream>
 #include <string>
 #include <vector>
@@ -17,6 +18,11 @@ namespace trike {
 // Rows in a command file: twice the longest run a scene may ask for (a
 // trajectory.csv has one row per control period), checked while reading.
 inline constexpr std::size_t kMaxCommandRows = 2'000'000;
+// Bytes in a command file and in one of its lines: a trajectory.csv of the
+// longest run (10^6 rows of about 1 kB) fits; a sparse file of zeros or a
+// line without end is refused before it fills memory.
+inline constexpr std::uintmax_t kMaxCommandFileBytes = std::uintmax_t{4} << 30;  // 4 GiB
+inline constexpr std::size_t kMaxCommandLineBytes = 1u << 20;                     // 1 MiB
 
 struct CommandRow {
   double t_s = 0.0;     // time from which this command holds, s

@@ -38,9 +38,23 @@ std::optional<double> footprint_clearance_m(const BodyFootprint& f, const Vec2& 
   return nearest;
 }
 
+namespace {
+// Samples spanning at least window_s: the nearest whole number of periods,
+// raised until it covers the window (relative slack 1e-9 for round-off, so
+// that 20 s at 0.01 s stays 2000 samples), and never fewer than one. A period
+// longer than the window (say 40 s against 20 s) then needs two samples, i.e.
+// t >= 40 s, where rounding to zero samples declared a trap at t = 0.
+std::size_t samples_spanning(double window_s, double control_period_s) {
+  const double ratio = window_s / control_period_s;
+  if (!(ratio < 1e15)) return static_cast<std::size_t>(1e15);  // a degenerate period: never trapped
+  auto n = static_cast<std::size_t>(std::max(1LL, std::llround(ratio)));
+  while (static_cast<double>(n) * control_period_s < window_s * (1.0 - 1e-9)) ++n;
+  return n;
+}
+}  // namespace
+
 TrappedDetector::TrappedDetector(const TrappedCriterion& criterion, double control_period_s)
-    : criterion_(criterion),
-      window_samples_(static_cast<std::size_t>(std::llround(criterion.window_s / control_period_s))) {}
+    : criterion_(criterion), window_samples_(samples_spanning(criterion.window_s, control_period_s)) {}
 
 bool TrappedDetector::push(double distance_to_goal_m) {
   history_m_.push_back(distance_to_goal_m);

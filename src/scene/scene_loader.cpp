@@ -92,6 +92,11 @@ std::optional<SceneIssue> find_issue(const Scene& s) {
   auto issue = [](std::string key, std::string message) { return std::optional<SceneIssue>(SceneIssue{key, message}); };
   auto positive = [](double v) { return finite(v) && v > 0.0; };
   auto non_negative = [](double v) { return finite(v) && v >= 0.0; };
+  auto in_range = [](const Vec2& p) { return std::abs(p.x()) <= kMaxCoordinate_m && std::abs(p.y()) <= kMaxCoordinate_m; };
+  auto too_long = [](double v) -> std::optional<std::string> {
+    if (v <= kMaxCoordinate_m) return std::nullopt;
+    return "expected a length <= " + format_number(kMaxCoordinate_m) + " m (the scene limit), got " + format_number(v);
+  };
 
   if (s.name.empty()) return issue("name", "expected a non-empty string");
   if (!positive(s.duration_s))
@@ -105,11 +110,19 @@ std::optional<SceneIssue> find_issue(const Scene& s) {
     return issue("simulation.duration_s", "asks for " + format_number(s.duration_s / s.control_period_s) +
                                               " control periods (duration_s / control_period_s); the limit is " +
                                               std::to_string(kMaxControlPeriods));
-  if (!s.start_position_m.allFinite()) return issue("start.position_m", "expected finite coordinates");
+  const auto bad_point = [&](const Vec2& p) -> std::optional<std::string> {
+    if (!p.allFinite()) return std::string("expected finite coordinates");
+    if (!in_range(p))
+      return "expected coordinates within +-" + format_number(kMaxCoordinate_m) + " m (the scene limit), got " +
+             format_point(p);
+    return std::nullopt;
+  };
+  if (auto m = bad_point(s.start_position_m)) return issue("start.position_m", *m);
   if (!finite(s.start_heading_deg)) return issue("start.heading_deg", "expected a finite number");
-  if (!s.goal_position_m.allFinite()) return issue("goal.position_m", "expected finite coordinates");
+  if (auto m = bad_point(s.goal_position_m)) return issue("goal.position_m", *m);
   if (!positive(s.goal_tolerance_m))
     return issue("goal.tolerance_m", "expected a number > 0, got " + format_number(s.goal_tolerance_m));
+  if (auto m = too_long(s.goal_tolerance_m)) return issue("goal.tolerance_m", *m);
 
   if (!non_negative(s.attraction.stiffness_N_per_m))
     return issue("controller.stiffness_N_per_m",
@@ -135,6 +148,7 @@ std::optional<SceneIssue> find_issue(const Scene& s) {
   if (!positive(s.repulsion.influence_radius_m))
     return issue("repulsion.influence_radius_m",
                  "expected a number > 0, got " + format_number(s.repulsion.influence_radius_m));
+  if (auto m = too_long(s.repulsion.influence_radius_m)) return issue("repulsion.influence_radius_m", *m);
 
   if (s.obstacles.size() > kMaxObstacles)
     return issue("obstacles", "has " + std::to_string(s.obstacles.size()) + " entries; the limit is " +
@@ -142,9 +156,11 @@ std::optional<SceneIssue> find_issue(const Scene& s) {
   for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
     const Obstacle& o = s.obstacles[i];
     const std::string key = "obstacles[" + std::to_string(i) + "]";
-    if (!o.center_m.allFinite()) return issue(key + ".center_m", "expected finite coordinates");
+    if (auto m = bad_point(o.center_m)) return issue(key + ".center_m", *m);
     if (!positive(o.radius_m)) return issue(key + ".radius_m", "expected a radius > 0, got " + format_number(o.radius_m));
+    if (auto m = too_long(o.radius_m)) return issue(key + ".radius_m", *m);
     if (!positive(o.height_m)) return issue(key + ".height_m", "expected a height > 0, got " + format_number(o.height_m));
+    if (auto m = too_long(o.height_m)) return issue(key + ".height_m", *m);
   }
   for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
     const Obstacle& o = s.obstacles[i];
@@ -198,11 +214,14 @@ std::optional<SceneIssue> find_issue(const Scene& s) {
     return issue("bullet.cm_height_m", "expected a height > 0, got " + format_number(s.bullet.cm_height_m));
   if (!positive(s.bullet.obstacle_height_m))
     return issue("bullet.obstacle_height_m", "expected a height > 0, got " + format_number(s.bullet.obstacle_height_m));
+  if (auto m = too_long(s.bullet.cm_height_m)) return issue("bullet.cm_height_m", *m);
+  if (auto m = too_long(s.bullet.obstacle_height_m)) return issue("bullet.obstacle_height_m", *m);
   if (s.sensor.rays < 1 || s.sensor.rays > kMaxRays)
     return issue("sensor.rays", "expected an integer in [1, " + std::to_string(kMaxRays) + "], got " +
                                     std::to_string(s.sensor.rays));
   if (!positive(s.sensor.range_m))
     return issue("sensor.range_m", "expected a range > 0, got " + format_number(s.sensor.range_m));
+  if (auto m = too_long(s.sensor.range_m)) return issue("sensor.range_m", *m);
   if (!non_negative(s.sensor.noise_std_m))
     return issue("sensor.noise_std_m", "expected a number >= 0, got " + format_number(s.sensor.noise_std_m));
   return std::nullopt;
@@ -213,7 +232,7 @@ std::optional<SceneIssue> find_issue(const Scene& s) {
 // that semantic problems found afterwards point at the right line.
 class SceneReader {
  public:
-  explicit SceneReader(std::string file) : file_(std::move(file)) {}
+  SceneReader(std::string file, const std::string& text) : file_(std::move(file)), text_(text) {}
 
   std::string where(const toml::source_region& r) const {
     if (r.begin.line == 0) return file_;
@@ -278,7 +297,31 @@ class SceneReader {
       fail(n.source(), full, std::string("expected a number, got ") + type_name(n.type()));
     }
     if (!std::isfinite(v)) fail(n.source(), full, "expected a finite number, got " + format_number(v));
+    if (v == 0.0 && n.is_floating_point() && underflowed(n.source()))
+      fail(n.source(), full, "'" + token(n.source()) + "' underflows a double (below about 4.9e-324 it becomes 0)");
     return v;
+  }
+
+  // The text of a value as written (one line), for messages.
+  std::string token(const toml::source_region& r) const {
+    if (r.begin.line == 0 || r.begin.line != r.end.line) return "";
+    std::size_t at = 0;
+    for (toml::source_index line = 1; line < r.begin.line && at != std::string::npos; ++line) {
+      at = text_.find('\n', at);
+      if (at != std::string::npos) ++at;
+    }
+    if (at == std::string::npos) return "";
+    const std::size_t from = at + r.begin.column - 1;
+    if (r.end.column < r.begin.column || from > text_.size()) return "";
+    return text_.substr(from, r.end.column - r.begin.column);
+  }
+  // A float written with a non-zero digit before its exponent that parsed as
+  // 0: 1e-400 underflowed (toml++ gives 0 without a word).
+  bool underflowed(const toml::source_region& r) const {
+    const std::string t = token(r);
+    const std::size_t e = t.find_first_of("eE");
+    const std::string mantissa = t.substr(0, e);
+    return e != std::string::npos && mantissa.find_first_of("123456789") != std::string::npos;
   }
 
   std::optional<long long> integer(const toml::table& t, const std::string& path, const std::string& key,
@@ -349,11 +392,12 @@ class SceneReader {
 
  private:
   std::string file_;
+  const std::string& text_;
   std::map<std::string, toml::source_region> regions_;
 };
 
-Scene read_scene(const toml::table& root, const std::string& file) {
-  SceneReader r(file);
+Scene read_scene(const toml::table& root, const std::string& file, const std::string& text) {
+  SceneReader r(file, text);
   Scene s;
   s.source_path = file;
 
@@ -444,7 +488,15 @@ Scene read_scene(const toml::table& root, const std::string& file) {
   if (auto t = r.table(root, "", "robot")) {
     r.check_keys(*t, "robot", tricycle_param_names());
     for (const auto& name : tricycle_param_names())
-      if (auto v = r.number(*t, "robot", name)) *tricycle_param_field(s.robot, name) = *v;
+      if (auto v = r.number(*t, "robot", name)) {
+        // A negative inertia is the struct's "derive it" sentinel, never a
+        // value to accept from a file: leaving the key out derives it.
+        if (*v < 0.0 && name.ends_with("_kgm2"))
+          r.fail(t->get(name)->source(), "robot." + name,
+                 "expected an inertia >= 0, got " + format_number(*v) +
+                     " (leave the key out to derive it from the masses and lengths)");
+        *tricycle_param_field(s.robot, name) = *v;
+      }
   }
 
   if (auto t = r.table(root, "", "expect")) {
@@ -500,7 +552,7 @@ Scene load_scene_from_string(const std::string& toml_text, const std::string& so
     throw InputError(source_name + ":" + std::to_string(b.line) + ":" + std::to_string(b.column) +
                      ": TOML syntax error: " + std::string(e.description()));
   }
-  return read_scene(root, source_name);
+  return read_scene(root, source_name, toml_text);
 }
 
 Scene load_scene(const std::string& path) {

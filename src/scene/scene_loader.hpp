@@ -12,20 +12,12 @@
 #include <vector>
 
 #include "scene/input_error.hpp"
+#include "scene/limits.hpp"
 #include "scene/scene.hpp"
 
 namespace trike {
 
-// Resource limits (scenes/README.md, "Limits"), checked before anything is
-// allocated for a run, so a mistyped exponent is bad input, not an
-// out-of-memory crash or a run that never ends.
-inline constexpr long long kMaxControlPeriods = 1'000'000;   // duration_s / control_period_s
-inline constexpr std::size_t kMaxObstacles = 10'000;          // [[obstacles]] entries
-inline constexpr long long kMaxSubstepsPerPeriod = 10'000;    // control_period_s / exact.substep_s (bullet.physics_step_s)
-inline constexpr long long kMaxSubsteps = 100'000'000;        // duration_s / exact.substep_s (bullet.physics_step_s)
-inline constexpr int kMaxRays = 3600;                         // sensor.rays
-inline constexpr int kMaxSolverIterations = 10'000;           // bullet.solver_iterations
-inline constexpr std::uintmax_t kMaxInputFileBytes = 16u << 20;  // a scene or sweep file, 16 MiB
+// The limits (kMaxControlPeriods, kMaxObstacles, ...) are in scene/limits.hpp.
 
 // The name in `names` nearest to `word` (optimal string alignment distance,
 // case-insensitive), for "did you mean" suggestions.
