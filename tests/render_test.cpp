@@ -10,10 +10,13 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <memory>
 #include <string>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include "render/font_atlas.hpp"
 #include "render/renderer.hpp"
 #include "render/style.hpp"
 #include "render/video_writer.hpp"
@@ -317,6 +320,124 @@ TEST(CompareFigures, WritesComparePngForEveryPlant) {
   ASSERT_EQ(runs.size(), 2u);
   EXPECT_EQ(runs[0].plant, "thesis");
   EXPECT_EQ(runs[1].plant, "exact");
+}
+
+
+// ---------------------------------------------------------------------------
+// What a run directory holds is untrusted: each of these was read without
+// end, until memory ran out, or drawn for ever before the limits.
+
+std::string message_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no InputError)";
+}
+
+// A run directory whose trajectory.csv is replaced by `make_csv`.
+fs::path run_with_trajectory(const fs::path& root, const std::function<void(const fs::path&)>& make_csv) {
+  const fs::path dir = root / "run";
+  write_synthetic_run(dir, straight_scene(), "thesis", 1.0, 0.1, straight_line(1.0, 2.0, 1.0, 1.0));
+  fs::remove(dir / "trajectory.csv");
+  make_csv(dir / "trajectory.csv");
+  return dir;
+}
+
+TEST(UntrustedRunDirectory, TrajectoryThatIsAFifoOrADeviceIsRefused) {
+  TempDir tmp;
+  const fs::path fifo = run_with_trajectory(tmp.path() / "fifo", [](const fs::path& p) {
+    ASSERT_EQ(::mkfifo(p.c_str(), 0600), 0);
+  });
+  EXPECT_NE(message_of([&] { load_run(fifo); }).find("not a regular file"), std::string::npos);
+  const fs::path zero = run_with_trajectory(tmp.path() / "zero", [](const fs::path& p) {
+    fs::create_symlink("/dev/zero", p);
+  });
+  EXPECT_NE(message_of([&] { load_run(zero); }).find("not a regular file"), std::string::npos);
+}
+
+TEST(UntrustedRunDirectory, HugeOrEndlessTrajectoryIsRefusedBeforeItFillsMemory) {
+  TempDir tmp;
+  // Sparse files: no disk space is used. Beyond the byte limit: refused unread.
+  const fs::path huge = run_with_trajectory(tmp.path() / "huge", [](const fs::path& p) {
+    std::ofstream(p) << "t_s,x_m,y_m,heading_rad\n";
+    fs::resize_file(p, kMaxTrajectoryBytes + 1);
+  });
+  EXPECT_NE(message_of([&] { load_run(huge); }).find("the limit is " + std::to_string(kMaxTrajectoryBytes)),
+            std::string::npos);
+  // Within it, 64 MiB of zero bytes without a newline: refused at the line limit.
+  const fs::path endless = run_with_trajectory(tmp.path() / "endless", [](const fs::path& p) {
+    std::ofstream(p) << "t_s,x_m,y_m,heading_rad\n";
+    fs::resize_file(p, 64u << 20);
+  });
+  EXPECT_NE(message_of([&] { load_run(endless); }).find(":2: the line is longer than the limit"), std::string::npos);
+}
+
+TEST(UntrustedRunDirectory, SummaryOutsideTheSceneLimitsIsRefused) {
+  TempDir tmp;
+  auto with_summary = [&](const std::string& name, const std::function<void(nlohmann::json&)>& edit) {
+    const fs::path dir = tmp.path() / name;
+    write_synthetic_run(dir, straight_scene(), "thesis", 1.0, 0.1, straight_line(1.0, 2.0, 1.0, 1.0));
+    nlohmann::json j = nlohmann::json::parse(std::ifstream(dir / "summary.json"));
+    edit(j);
+    std::ofstream(dir / "summary.json") << j.dump();
+    return message_of([&] { load_run(dir); });
+  };
+  EXPECT_NE(with_summary("obstacles",
+                         [](nlohmann::json& j) {
+                           nlohmann::json o = j["scene"]["obstacles"][0];
+                           j["scene"]["obstacles"] = nlohmann::json::array();
+                           for (int k = 0; k < 200000; ++k) j["scene"]["obstacles"].push_back(o);
+                         })
+                .find("has 200000 entries; the limit is 10000"),
+            std::string::npos);
+  EXPECT_NE(with_summary("rays", [](nlohmann::json& j) { j["settings"] = {{"sensor", {{"rays", 2e9}}}}; })
+                .find("settings.sensor.rays"),
+            std::string::npos);
+  EXPECT_NE(with_summary("influence", [](nlohmann::json& j) { j["scene"]["influence_radius_m"] = 1e7; })
+                .find("scene.influence_radius_m"),
+            std::string::npos);
+  EXPECT_NE(with_summary("centre", [](nlohmann::json& j) { j["scene"]["obstacles"][0]["center_m"] = {1e200, 0}; })
+                .find("scene.obstacles[0].center_m"),
+            std::string::npos);
+}
+
+TEST(UntrustedRunDirectory, FrameCountIsComputedWithoutOverflowAndCapped) {
+  EXPECT_EQ(frames_for(200.0, 30.0), 6001.0);  // both ends included
+  EXPECT_EQ(frames_for(0.0, 30.0), 1.0);
+  for (const double duration_s : {1e300, 1e6, 1e5})
+    EXPECT_NE(message_of([&] { frames_for(duration_s, 30.0); }).find("the limit is 100000 frames"),
+              std::string::npos)
+        << duration_s;
+  // And before any context or file: a PNG sequence of a 1e300 s run writes nothing.
+  TempDir tmp;
+  write_synthetic_run(tmp.path() / "run", straight_scene(), "thesis", 1.0, 0.5, straight_line(1.0, 2.0, 1.0, 1.0));
+  std::ofstream(tmp.path() / "run" / "trajectory.csv", std::ios::app) << "1e300,2,1,0,0,0,0,0,0,0,0,0,0,1"
+                                                                         ",0,0,0,0,0,0,0,0,0,0,0,0,0,0,,,\n";
+  const auto runs = load_runs(tmp.path() / "run");
+  EXPECT_THROW(render_to(runs, tmp.path() / "frames/", RenderOptions{}), InputError);
+  EXPECT_FALSE(fs::exists(tmp.path() / "frames"));
+}
+
+TEST(UntrustedRunDirectory, TopViewOfCoordinatesNear1e17Ends) {
+  // Far from the origin v + step == v: the tick loop used to spin for ever.
+  TempDir tmp;
+  SyntheticScene scene = straight_scene();
+  scene.obstacles.clear();
+  write_synthetic_run(tmp.path() / "run", scene, "thesis", 1.0, 0.5, [](double t) {
+    return SyntheticPose{1.0 + t, 1e17 + 64.0 * t, 0.0, 0.0, 1.0};
+  });
+  RenderOptions options;
+  options.width = 320, options.height = 240;
+  EXPECT_EQ(render_to(load_runs(tmp.path() / "run"), tmp.path() / "far.png", options), 1);
+  EXPECT_TRUE(fs::exists(tmp.path() / "far.png"));
+}
+
+TEST(FontAtlas, CoversTheTextOfTheTallestFrameThatSizeAllows) {
+  // --size allows heights up to 4096 pixels; the atlas used to give up above about 2224.
+  for (const int height : {720, 2224, 2226, 3000, 4096})
+    EXPECT_NO_THROW(FontAtlas(default_font_path(), style::face_sizes(height))) << height;
 }
 
 }  // namespace

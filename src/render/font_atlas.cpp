@@ -42,34 +42,53 @@ FontAtlas::FontAtlas(const std::filesystem::path& font_file, const std::vector<f
   if (!stbtt_InitFont(&info, ttf.data(), stbtt_GetFontOffsetForIndex(ttf.data(), 0)))
     throw RenderError("not a TrueType font: " + font_file.string());
 
-  pixels_.assign(static_cast<std::size_t>(width_) * height_, 0);
-  stbtt_pack_context pack;
-  if (!stbtt_PackBegin(&pack, pixels_.data(), width_, height_, 0, 1, nullptr))
-    throw RenderError("stb_truetype: cannot start the glyph atlas");
-  // 2x horizontal oversampling keeps small tick labels crisp with linear filtering.
-  stbtt_PackSetOversampling(&pack, 2, 1);
   int ascent_units = 0, descent_units = 0, gap_units = 0;
   stbtt_GetFontVMetrics(&info, &ascent_units, &descent_units, &gap_units);
-  chars_.resize(sizes_.size());
-  extra_.resize(sizes_.size());
-  for (std::size_t f = 0; f < sizes_.size(); ++f) {
-    stbtt_packedchar packed[kCount];
-    if (!stbtt_PackFontRange(&pack, ttf.data(), 0, sizes_[f], kFirst, kCount, packed))
+  // The glyphs of every size into one atlas: 1024 x 512 covers frames up to
+  // about 2200 pixels high; larger text (up to the 4096-pixel frames that
+  // --size allows) doubles the atlas, up to 4096 x 4096, until it fits.
+  const auto pack_all = [&]() -> bool {
+    pixels_.assign(static_cast<std::size_t>(width_) * height_, 0);
+    chars_.assign(sizes_.size(), {});
+    extra_.assign(sizes_.size(), {});
+    ascent_.clear();
+    stbtt_pack_context pack;
+    if (!stbtt_PackBegin(&pack, pixels_.data(), width_, height_, 0, 1, nullptr))
+      throw RenderError("stb_truetype: cannot start the glyph atlas");
+    // 2x horizontal oversampling keeps small tick labels crisp with linear filtering.
+    stbtt_PackSetOversampling(&pack, 2, 1);
+    for (std::size_t f = 0; f < sizes_.size(); ++f) {
+      stbtt_packedchar packed[kCount];
+      if (!stbtt_PackFontRange(&pack, ttf.data(), 0, sizes_[f], kFirst, kCount, packed)) {
+        stbtt_PackEnd(&pack);
+        return false;
+      }
+      for (int i = 0; i < kCount; ++i) {
+        const stbtt_packedchar& p = packed[i];
+        chars_[f][i] = {p.x0, p.y0, p.x1, p.y1, p.xoff, p.yoff, p.xadvance, p.xoff2, p.yoff2};
+      }
+      for (int cp : kExtraCodepoints) {
+        stbtt_packedchar p;
+        if (stbtt_FindGlyphIndex(&info, cp) == 0) continue;
+        if (!stbtt_PackFontRange(&pack, ttf.data(), 0, sizes_[f], cp, 1, &p)) {
+          stbtt_PackEnd(&pack);
+          return false;
+        }
+        extra_[f].push_back({cp, {p.x0, p.y0, p.x1, p.y1, p.xoff, p.yoff, p.xadvance, p.xoff2, p.yoff2}});
+      }
+      ascent_.push_back(static_cast<float>(ascent_units) * stbtt_ScaleForPixelHeight(&info, sizes_[f]));
+    }
+    stbtt_PackEnd(&pack);
+    return true;
+  };
+  while (!pack_all()) {
+    if (width_ >= kMaxAtlasSide && height_ >= kMaxAtlasSide)
       throw RenderError("stb_truetype: glyph atlas too small for the requested text sizes");
-    for (int i = 0; i < kCount; ++i) {
-      const stbtt_packedchar& p = packed[i];
-      chars_[f][i] = {p.x0, p.y0, p.x1, p.y1, p.xoff, p.yoff, p.xadvance, p.xoff2, p.yoff2};
-    }
-    for (int cp : kExtraCodepoints) {
-      stbtt_packedchar p;
-      if (stbtt_FindGlyphIndex(&info, cp) == 0) continue;
-      if (!stbtt_PackFontRange(&pack, ttf.data(), 0, sizes_[f], cp, 1, &p))
-        throw RenderError("stb_truetype: glyph atlas too small for the requested text sizes");
-      extra_[f].push_back({cp, {p.x0, p.y0, p.x1, p.y1, p.xoff, p.yoff, p.xadvance, p.xoff2, p.yoff2}});
-    }
-    ascent_.push_back(static_cast<float>(ascent_units) * stbtt_ScaleForPixelHeight(&info, sizes_[f]));
+    if (height_ < width_)
+      height_ *= 2;
+    else
+      width_ *= 2;
   }
-  stbtt_PackEnd(&pack);
 }
 
 const FontAtlas::PackedChar* FontAtlas::find(int face, int codepoint) const {

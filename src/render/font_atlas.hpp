@@ -41,6 +41,7 @@ class FontAtlas {
     float xoff, yoff, xadvance, xoff2, yoff2;
   };
   static constexpr int kFirst = 32, kCount = 95;  // printable ASCII
+  static constexpr int kMaxAtlasSide = 4096;
   int width_ = 1024, height_ = 512;
   std::vector<unsigned char> pixels_;
   std::vector<float> sizes_, ascent_;

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 
 #include "render/chase_view.hpp"
 #include "render/font_atlas.hpp"
@@ -108,8 +109,19 @@ const Image& Renderer::frame(double time_s) {
   return impl_->image;
 }
 
-int Renderer::frame_count() const {
-  return static_cast<int>(std::floor(duration_s_ * options_.fps + 1e-9)) + 1;
+int Renderer::frame_count() const { return static_cast<int>(frames_for(duration_s_, options_.fps)); }
+
+double frames_for(double duration_s, double fps) {
+  // In double: 1e300 s at 30 fps is no int. Refused beyond kMaxFrames.
+  const double frames = std::floor(std::max(0.0, duration_s) * fps + 1e-9) + 1.0;
+  if (!(frames <= kMaxFrames)) {
+    std::ostringstream m;
+    m.precision(10);
+    m << "--fps " << fps << ": the runs last " << duration_s << " s, which asks for " << frames
+      << " frames; the limit is " << kMaxFrames << " frames (lower --fps, or render one PNG)";
+    throw InputError(m.str());
+  }
+  return frames;
 }
 
 double Renderer::frame_time(int index) const { return std::min(index / options_.fps, duration_s_); }
@@ -125,6 +137,11 @@ int render_to(const std::vector<RunTrack>& runs, const fs::path& out, const Rend
               const Progress& progress) {
   validate(options);
   const OutputKind kind = output_kind(out);
+  if (kind != OutputKind::Png) {  // the frame count, before any context, program or file
+    double duration_s = 0.0;
+    for (const auto& r : runs) duration_s = std::max(duration_s, r.duration_s());
+    (void)frames_for(duration_s, options.fps);
+  }
   if (kind == OutputKind::Mp4 || kind == OutputKind::Gif) {
     if (!find_ffmpeg())
       throw RenderError("ffmpeg not found on PATH: install Debian's ffmpeg to write " + out.string() +

@@ -24,6 +24,13 @@ namespace trike::render {
 enum class ViewKind { Top, Chase };
 
 inline constexpr int kChaseStillSamples = 4;
+// Frames of one video or PNG sequence (frame_00000.png .. frame_99999.png):
+// 55 min of run time at 30 fps. More is refused as bad input, before any
+// context is made or file written.
+inline constexpr double kMaxFrames = 100'000;
+// Frames at `fps` covering [0, duration_s], both ends included; throws
+// InputError naming --fps beyond kMaxFrames.
+double frames_for(double duration_s, double fps);
 
 struct RenderOptions {
   ViewKind view = ViewKind::Top;

@@ -10,7 +10,9 @@
 #include <numbers>
 #include <sstream>
 
+#include "scene/bounded_input.hpp"
 #include "scene/input_error.hpp"
+#include "scene/limits.hpp"
 
 namespace trike::render {
 namespace fs = std::filesystem;
@@ -41,18 +43,36 @@ double wrap_pi(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 }  // namespace
 
 TrajectoryTable TrajectoryTable::read_csv(const fs::path& file) {
-  std::ifstream in(file);
+  // A regular file of bounded size, read line by line with a bounded line:
+  // a FIFO, /dev/zero or a sparse file is refused, not read without end.
+  check_regular_file(file, kMaxTrajectoryBytes, "trajectory (trajectory.csv)");
+  std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file.string() + ": cannot read the trajectory");
   TrajectoryTable table;
   table.file_ = file.string();
   std::string line;
-  if (!std::getline(in, line)) throw InputError(file.string() + ":1: empty file, expected a header row");
+  std::size_t line_no = 0;
+  bool too_long = false;
+  const auto next_line = [&] {
+    if (!read_bounded_line(in, line, kMaxTrajectoryLineBytes, too_long)) return false;
+    ++line_no;
+    if (too_long)
+      throw InputError(file.string() + ":" + std::to_string(line_no) + ": the line is longer than the limit of " +
+                       std::to_string(kMaxTrajectoryLineBytes) + " bytes");
+    return true;
+  };
+  if (!next_line()) throw InputError(file.string() + ":1: empty file, expected a header row");
+  drop_utf8_bom(line);
   for (std::string_view name : split_fields(line)) table.names_.emplace_back(trim(name));
   table.columns_.resize(table.names_.size());
-  std::size_t line_no = 1;
-  while (std::getline(in, line)) {
-    ++line_no;
+  std::size_t cells = 0;
+  while (next_line()) {
     if (trim(line).empty()) continue;
+    cells += table.names_.size();
+    if (cells > kMaxTrajectoryCells)
+      throw InputError(file.string() + ":" + std::to_string(line_no) + ": more than " +
+                       std::to_string(kMaxTrajectoryCells) + " cells (rows x columns); the limit is " +
+                       std::to_string(kMaxTrajectoryCells));
     const auto fields = split_fields(line);
     if (fields.size() != table.names_.size())
       throw InputError(file.string() + ":" + std::to_string(line_no) + ": " + std::to_string(fields.size()) +
@@ -62,6 +82,9 @@ TrajectoryTable TrajectoryTable::read_csv(const fs::path& file) {
       double value = kNaN;
       if (!f.empty()) {
         const auto [end, ec] = std::from_chars(f.data(), f.data() + f.size(), value);
+        if (ec == std::errc::result_out_of_range && end == f.data() + f.size())
+          throw InputError(file.string() + ":" + std::to_string(line_no) + ": column " + table.names_[c] + ": '" +
+                           std::string(f) + "' is out of the range of a double (it overflows or underflows)");
         if (ec != std::errc() || end != f.data() + f.size())
           throw InputError(file.string() + ":" + std::to_string(line_no) + ": column " + table.names_[c] +
                            ": '" + std::string(f) + "' is not a number");
@@ -107,48 +130,90 @@ RunTrack::Pose RunTrack::pose_at(double time_s) const {
 
 namespace {
 
-Vec2 read_vec2(const nlohmann::json& j, const std::string& file, const char* key) {
+// The scene loader's limits (scene/scene_loader.hpp) hold for what a
+// summary.json says about its scene: it may have been edited or corrupted.
+Vec2 read_vec2(const nlohmann::json& j, const std::string& file, const std::string& key) {
   if (!j.is_array() || j.size() != 2 || !j[0].is_number() || !j[1].is_number())
     throw InputError(file + ": key " + key + ": expected [x, y] in metres");
-  return {j[0].get<double>(), j[1].get<double>()};
+  const Vec2 p(j[0].get<double>(), j[1].get<double>());
+  if (!p.allFinite() || std::abs(p.x()) > kMaxCoordinate_m || std::abs(p.y()) > kMaxCoordinate_m)
+    throw InputError(file + ": key " + key + ": expected finite coordinates within +-1e6 m (the scene limit)");
+  return p;
+}
+
+// A number in [lo, hi] (`open_lo`: > lo), or `fallback` when the key is absent.
+double read_number(const nlohmann::json& j, const char* name, double fallback, double lo, double hi, bool open_lo,
+                   const std::string& file, const std::string& key) {
+  if (!j.contains(name)) return fallback;
+  const nlohmann::json& v = j[name];
+  if (!v.is_number()) throw InputError(file + ": key " + key + ": expected a number");
+  const double x = v.get<double>();
+  if (!std::isfinite(x) || x < lo || (open_lo && x == lo) || x > hi) {
+    std::ostringstream what;
+    what << file << ": key " << key << ": expected a number in " << (open_lo ? "(" : "[") << lo << ", " << hi
+         << "] (the scene limit), got " << x;
+    throw InputError(what.str());
+  }
+  return x;
 }
 
 void read_summary(const fs::path& file, RunTrack& track) {
-  std::ifstream in(file);
+  check_regular_file(file, kMaxInputFileBytes, "run summary (summary.json)");
+  std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file.string() + ": cannot read the run summary");
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range for 1e999
     throw InputError(file.string() + ": " + e.what());
   }
+  if (!j.is_object()) throw InputError(file.string() + ": expected a JSON object");
   const std::string f = file.string();
   try {
     track.plant = j.value("plant", std::string());
     if (j.contains("outcome") && j["outcome"].is_string()) track.outcome = j["outcome"].get<std::string>();
     if (!j.contains("scene")) throw InputError(f + ": missing key scene");
     const nlohmann::json& s = j["scene"];
+    if (!s.is_object()) throw InputError(f + ": key scene: expected an object");
     SceneGeometry& g = track.scene;
     g.name = s.value("name", std::string());
     if (s.contains("start_position_m")) g.start_position_m = read_vec2(s["start_position_m"], f, "scene.start_position_m");
-    g.start_heading_deg = s.value("start_heading_deg", 0.0);
+    g.start_heading_deg = read_number(s, "start_heading_deg", 0.0, -1e9, 1e9, false, f, "scene.start_heading_deg");
     if (s.contains("goal_position_m")) g.goal_position_m = read_vec2(s["goal_position_m"], f, "scene.goal_position_m");
-    g.goal_tolerance_m = s.value("goal_tolerance_m", 0.1);
-    g.influence_radius_m = s.value("influence_radius_m", 0.0);
-    for (const nlohmann::json& o : s.value("obstacles", nlohmann::json::array())) {
-      ObstacleShape ob;
-      ob.center_m = read_vec2(o.at("center_m"), f, "scene.obstacles[].center_m");
-      ob.radius_m = o.at("radius_m").get<double>();
-      ob.height_m = o.value("height_m", 0.5);
-      g.obstacles.push_back(ob);
+    g.goal_tolerance_m = read_number(s, "goal_tolerance_m", 0.1, 0.0, kMaxCoordinate_m, true, f, "scene.goal_tolerance_m");
+    g.influence_radius_m =
+        read_number(s, "influence_radius_m", 0.0, 0.0, kMaxCoordinate_m, false, f, "scene.influence_radius_m");
+    if (s.contains("obstacles")) {
+      const nlohmann::json& obstacles = s["obstacles"];
+      if (!obstacles.is_array()) throw InputError(f + ": key scene.obstacles: expected an array");
+      if (obstacles.size() > kMaxObstacles)
+        throw InputError(f + ": key scene.obstacles: has " + std::to_string(obstacles.size()) +
+                         " entries; the limit is " + std::to_string(kMaxObstacles));
+      for (std::size_t i = 0; i < obstacles.size(); ++i) {
+        const nlohmann::json& o = obstacles[i];
+        const std::string key = "scene.obstacles[" + std::to_string(i) + "]";
+        if (!o.is_object() || !o.contains("center_m") || !o.contains("radius_m"))
+          throw InputError(f + ": key " + key + ": expected an object with center_m and radius_m");
+        ObstacleShape ob;
+        ob.center_m = read_vec2(o["center_m"], f, key + ".center_m");
+        ob.radius_m = read_number(o, "radius_m", 0.0, 0.0, kMaxCoordinate_m, true, f, key + ".radius_m");
+        ob.height_m = read_number(o, "height_m", 0.5, 0.0, kMaxCoordinate_m, true, f, key + ".height_m");
+        g.obstacles.push_back(ob);
+      }
     }
     if (j.contains("settings") && j["settings"].is_object()) {
       // The sensor settings may sit at the top of settings or under "sensor".
       const nlohmann::json& st = j["settings"];
-      const nlohmann::json& sensor = st.contains("sensor") && st["sensor"].is_object() ? st["sensor"] : st;
-      if (sensor.contains("rays") && sensor["rays"].is_number()) track.sensor_rays = sensor["rays"].get<int>();
+      const bool nested = st.contains("sensor") && st["sensor"].is_object();
+      const nlohmann::json& sensor = nested ? st["sensor"] : st;
+      const std::string prefix = nested ? "settings.sensor." : "settings.";
+      if (sensor.contains("rays") && sensor["rays"].is_number()) {
+        const double rays = read_number(sensor, "rays", 0.0, 0.0, kMaxRays, false, f, prefix + "rays");
+        if (rays != std::floor(rays)) throw InputError(f + ": key " + prefix + "rays: expected an integer");
+        track.sensor_rays = static_cast<int>(rays);
+      }
       if (sensor.contains("range_m") && sensor["range_m"].is_number())
-        track.sensor_range_m = sensor["range_m"].get<double>();
+        track.sensor_range_m = read_number(sensor, "range_m", 0.0, 0.0, kMaxCoordinate_m, false, f, prefix + "range_m");
     }
   } catch (const nlohmann::json::exception& e) {
     throw InputError(f + ": " + e.what());

@@ -4,6 +4,7 @@
 // A compare directory holds one run directory per plant.
 
 #include <array>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -12,6 +13,17 @@
 #include "model/planar_state.hpp"
 
 namespace trike::render {
+
+// Limits of what `trike render` reads from a run directory (scenes/README.md,
+// "Limits"): trajectory.csv must be a regular file of at most
+// kMaxTrajectoryBytes (the longest run's, 10^6 rows of about 1 kB, fits),
+// with lines of at most kMaxTrajectoryLineBytes and at most
+// kMaxTrajectoryCells numbers in all (0.8 GB of doubles); summary.json must be
+// a regular file within the scene file limit, its scene within the scene
+// loader's limits (obstacles, coordinates and lengths, sensor rays).
+inline constexpr std::uintmax_t kMaxTrajectoryBytes = std::uintmax_t{4} << 30;  // 4 GiB
+inline constexpr std::size_t kMaxTrajectoryLineBytes = 1u << 20;                // 1 MiB
+inline constexpr std::size_t kMaxTrajectoryCells = 100'000'000;
 
 // Columns of trajectory.csv by name; missing fields are NaN in memory only.
 class TrajectoryTable {

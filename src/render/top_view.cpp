@@ -142,9 +142,21 @@ void TopView::build_static() {
   const double step = L.tick_step_m;
   const double wx1 = L.world_x0 + (L.plot_x1 - L.plot_x0) / L.px_per_m;
   const double wy1 = L.world_y0 + (L.plot_y1 - L.plot_y0) / L.px_per_m;
-  std::vector<double> xticks, yticks;
-  for (double v = std::ceil(L.world_x0 / step) * step; v <= wx1 + 1e-9; v += step) xticks.push_back(v);
-  for (double v = std::ceil(L.world_y0 / step) * step; v <= wy1 + 1e-9; v += step) yticks.push_back(v);
+  // Ticks k * step from the first one in view, counted (not accumulated): far
+  // from the origin (1e17 m) v + step == v, and an accumulating loop never
+  // ends. At most kMaxTicks per axis, each one larger than the last.
+  const auto ticks = [step](double lo, double hi) {
+    constexpr int kMaxTicks = 1000;
+    std::vector<double> out;
+    const double first = std::ceil(lo / step);
+    for (int k = 0; k < kMaxTicks && std::isfinite(first); ++k) {
+      const double v = (first + k) * step;
+      if (!(v <= hi + 1e-9) || (!out.empty() && !(v > out.back()))) break;
+      out.push_back(v);
+    }
+    return out;
+  };
+  const std::vector<double> xticks = ticks(L.world_x0, wx1), yticks = ticks(L.world_y0, wy1);
   const float grid_w = std::max(1.0f, 1.0f * s);
   for (double v : xticks) {
     const float x = L.to_px({v, 0}).x;
