@@ -15,11 +15,14 @@ endfunction()
 
 # One line per test executable, grouped by area.
 trike_add_test(model_test SOURCES model_test.cpp LIBS trike_model)
+trike_add_test(geometry_test SOURCES geometry_test.cpp LIBS trike_geometry PkgConfig::BULLET)
 trike_add_test(controller_test SOURCES controller_test.cpp LIBS trike_controller)
+trike_add_test(force_rescaling_test SOURCES force_rescaling_test.cpp LIBS trike_controller)
 trike_add_test(thesis_loop_test SOURCES thesis_loop_test.cpp LIBS trike_controller)
 
 trike_add_test(bullet_test SOURCES bullet_test.cpp LIBS trike_bullet)
 trike_add_test(bullet_ray_test SOURCES bullet_ray_test.cpp LIBS trike_bullet)
+trike_add_test(bullet_shapes_test SOURCES bullet_shapes_test.cpp LIBS trike_bullet)
 trike_add_test(reference_dynamics_test SOURCES reference_dynamics_test.cpp LIBS trike_model)
 trike_add_test(exact_plant_test SOURCES exact_plant_test.cpp LIBS trike_controller)
 trike_add_test(bullet_block_b_test SOURCES bullet_block_b_test.cpp LIBS trike_bullet)
