@@ -1,27 +1,35 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer harnesses (tests/fuzz) with clang into build-fuzz and
 # runs each for SECONDS (default 60) on a seed corpus made from scenes/,
-# tests/regression/ sweeps and a few command files. Prints each harness's
-# executions and exits non-zero on a crash, leak, timeout or sanitizer report
-# (the reproducer is left as build-fuzz/crash-* or leak-*/timeout-*).
+# tests/regression/ sweeps, a few command files and the committed corpora of
+# tests/fuzz/corpus/<harness>/ (seeds, and every crash input kept as a
+# regression input, replayed on each run). Prints each harness's executions
+# and exits non-zero on a crash, leak, timeout or sanitizer report (the
+# reproducer is left as build-fuzz/crash-* or leak-*/timeout-*).
 #   tools/fuzz.sh [SECONDS]
+#   tools/fuzz.sh --long       # an hour per harness
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 seconds="${1:-60}"
+if [ "$seconds" = "--long" ]; then seconds=3600; fi
 case "$seconds" in ''|*[!0-9]*) echo "fuzz.sh: SECONDS must be a whole number, got '$seconds'" >&2; exit 2 ;; esac
 build="${TRIKE_FUZZ_BUILD_DIR:-$root/build-fuzz}"
 jobs="${TRIKE_JOBS:-$(nproc)}"
 
 CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTRIKE_FUZZ=ON \
   -DTRIKE_BUILD_TESTS=OFF -DTRIKE_BUILD_BENCHMARKS=OFF >/dev/null
-cmake --build "$build" -j "$jobs" --target scene_fuzzer sweep_fuzzer command_fuzzer
+cmake --build "$build" -j "$jobs" --target scene_fuzzer sweep_fuzzer command_fuzzer render_fuzzer
 
 # Seed corpora, rebuilt each time from the repository's own inputs; what the
 # fuzzers add lives next to them in build-fuzz/corpus/ and carries over.
 seed="$build/seed"
 rm -rf "$seed"
-mkdir -p "$seed/scene" "$seed/sweep" "$seed/command" "$build/corpus/scene" "$build/corpus/sweep" "$build/corpus/command"
+mkdir -p "$seed/scene" "$seed/sweep" "$seed/command" "$seed/render" \
+  "$build/corpus/scene" "$build/corpus/sweep" "$build/corpus/command" "$build/corpus/render"
+for name in scene sweep command render; do
+  if [ -d "tests/fuzz/corpus/$name" ]; then cp tests/fuzz/corpus/"$name"/* "$seed/$name/" 2>/dev/null || true; fi
+done
 cp scenes/*.toml "$seed/scene/"
 cp tests/regression/*sweep*.toml "$seed/sweep/" 2>/dev/null || true
 # Sweeps over the fuzzer's own base scene, so that mutations reach the axes.
@@ -32,7 +40,7 @@ printf 'x_m,t_s,steer_cmd_rad,drive_torque_Nm,extra\n1,0.00,0,2,a\n\n2,0.01,+0.5
 if [ -f tests/regression/commands.csv ]; then cp tests/regression/commands.csv "$seed/command/"; fi
 
 status=0
-for name in scene sweep command; do
+for name in scene sweep command render; do
   log="$build/fuzz-$name.log"
   # -timeout: one input taking longer than 10 s counts as a hang; -rss_limit_mb: a leak or blow-up.
   if (cd "$build" && "./tests/fuzz/${name}_fuzzer" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \

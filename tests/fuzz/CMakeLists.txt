@@ -1,9 +1,10 @@
-# libFuzzer harnesses of the three text inputs (scene, sweep, command file).
+# libFuzzer harnesses of the text inputs (scene, sweep, command file, and the
+# run directory that trike render reads).
 # Built only with -DTRIKE_FUZZ=ON and clang; the tree is then compiled with
 # -fsanitize=fuzzer-no-link,address,undefined (top-level CMakeLists.txt) so
 # that libFuzzer sees coverage inside the parsers. Run by tools/fuzz.sh.
 # Each harness compiles only the sources of the parser it drives (none of
-# the dynamics, Bullet or the renderer), which keeps CI's fuzz build short.
+# the dynamics, Bullet or the renderer's GL code), which keeps CI's fuzz build short.
 
 set(src ${PROJECT_SOURCE_DIR}/src)
 function(trike_add_fuzzer name)
@@ -24,3 +25,6 @@ trike_add_fuzzer(sweep_fuzzer
   SOURCES ${src}/batch/batch_plan.cpp ${src}/batch/random_obstacles.cpp ${src}/scene/scene_loader.cpp
           ${src}/model/tricycle_params.cpp ${src}/recording/scene_toml.cpp ${src}/recording/text_format.cpp
   LIBS PkgConfig::TOMLPP)
+trike_add_fuzzer(render_fuzzer
+  SOURCES ${src}/render/run_data.cpp ${src}/scene/scene_loader.cpp ${src}/model/tricycle_params.cpp
+  LIBS PkgConfig::TOMLPP nlohmann_json::nlohmann_json)
