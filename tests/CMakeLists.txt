@@ -41,6 +41,9 @@ add_dependencies(batch_test trike)  # its CLI tests run the trike binary
 trike_add_test(bad_input_test SOURCES bad_input_test.cpp LIBS PkgConfig::TOMLPP)
 target_compile_definitions(bad_input_test PRIVATE TRIKE_EXECUTABLE="$<TARGET_FILE:trike>")
 add_dependencies(bad_input_test trike)
+trike_add_test(output_safety_test SOURCES output_safety_test.cpp)
+target_compile_definitions(output_safety_test PRIVATE TRIKE_EXECUTABLE="$<TARGET_FILE:trike>")
+add_dependencies(output_safety_test trike)
 trike_add_test(numerical_fault_test SOURCES numerical_fault_test.cpp LIBS trike_runner)
 trike_add_test(thesis_scenes_test SOURCES thesis_scenes_test.cpp LIBS trike_runner trike_scene)
 trike_add_test(export_test SOURCES export_test.cpp LIBS trike_export trike_bullet trike_scene)
@@ -82,4 +85,19 @@ endif()
 # After MuJoCo's detection: the Bullet benchmark steps the exported MJCF too.
 if(TRIKE_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+
+# The Python module's tests (tests/python, pytest): against the trike binary's
+# runs of the same scenes. Skipped, saying why, when the interpreter lacks
+# pytest or NumPy.
+if(TRIKE_PYTHON_ENABLED)
+  add_test(NAME python_tests COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/run_pytest.py)
+  set_tests_properties(python_tests PROPERTIES
+    SKIP_RETURN_CODE 77 TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;TRIKE_EXECUTABLE=$<TARGET_FILE:trike>;TRIKE_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+  # The package installed into a fresh venv by cmake --install (about 3 s).
+  add_test(NAME python_install_venv
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/install_check.sh ${Python3_EXECUTABLE} ${PROJECT_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR}/scenes/fig5_1a.toml)
+  set_tests_properties(python_install_venv PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 endif()
