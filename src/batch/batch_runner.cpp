@@ -327,6 +327,8 @@ std::vector<ResultRow> collect_rows(const std::string& out_dir, const nlohmann::
     std::optional<TrajectoryPoints> bullet_points;
     try {
       bullet_points = read_trajectory_points((run_dir(out_dir, id) / "bullet" / "trajectory.csv").string());
+    } catch (const InputError&) {
+      throw;  // a corrupt trajectory (from a shard): bad input
     } catch (const std::exception&) {
       continue;  // no trajectory to compare with: the columns stay empty
     }
@@ -337,6 +339,8 @@ std::vector<ResultRow> collect_rows(const std::string& out_dir, const nlohmann::
         const TrajectoryPoints points =
             read_trajectory_points((run_dir(out_dir, id) / rows[k].plant / "trajectory.csv").string());
         set_bullet_deviations(rows[k], points, *bullet_points, bullet_reach);
+      } catch (const InputError&) {
+        throw;
       } catch (const std::exception&) {
       }
     }
@@ -483,7 +487,12 @@ BatchReport merge_batches(const std::vector<std::string>& shard_dirs, const std:
     for (const std::string& plant : plants) {
       if (read_marker(marker_path(out_dir, id, plant).string(), id, plant)) continue;  // merged before
       for (const std::string& dir : shard_dirs) {
-        if (!read_marker(marker_path(dir, id, plant).string(), id, plant)) continue;
+        const std::string marker = marker_path(dir, id, plant).string();
+        const std::optional<ResultRow> row = read_marker(marker, id, plant);
+        if (!row) continue;
+        if (row->index != all.back())
+          throw InputError(marker + ": index: expected " + std::to_string(all.back()) + " (the run's index in " +
+                           (fs::path(dir) / "batch.json").string() + "), got " + std::to_string(row->index));
         fs::create_directories(run_dir(out_dir, id));
         if (!scene_done) scene_done = ensure_scene(id, dir);
         link_plant_dir(run_dir(dir, id) / plant, run_dir(out_dir, id) / plant);
