@@ -340,6 +340,64 @@ TEST(BatchRun, ResumeRerunsOnlyWhatWasNotComplete) {
   EXPECT_EQ(run_batch(plan, resume).executed, 0u);
 }
 
+// --outputs summary: the same rows as full outputs, every run directory
+// without its trajectory; resume and shards work as in full mode, and a
+// directory keeps its mode.
+TEST(BatchRun, SummaryOutputsGiveTheSameRowsWithoutTrajectories) {
+  const Fixture f = make_fixture("summary");
+  const BatchPlan plan = plan_batch({(f.dir / "short.toml").string()}, {f.sweep.string()});
+  run_batch(plan, options_for(f.dir / "full", 2));
+  const std::string reference = without_wall_time(read(f.dir / "full" / "results.csv"));
+  auto summary_options = [&](const fs::path& out) {
+    BatchOptions o = options_for(out, 2);
+    o.outputs = Outputs::Summary;
+    return o;
+  };
+  run_batch(plan, summary_options(f.dir / "summary"));
+  EXPECT_EQ(without_wall_time(read(f.dir / "summary" / "results.csv")), reference);
+  for (const BatchRun& run : plan.runs) {
+    const fs::path dir = f.dir / "summary" / "runs" / run.id;
+    EXPECT_TRUE(fs::exists(dir / "scene.toml")) << run.id;
+    EXPECT_TRUE(fs::exists(dir / "thesis" / "summary.json")) << run.id;
+    EXPECT_TRUE(fs::exists(dir / "thesis" / "scene.toml")) << run.id;
+    EXPECT_FALSE(fs::exists(dir / "thesis" / "trajectory.csv")) << run.id;
+    // The summary is the full run's, byte for byte (it holds no wall time).
+    EXPECT_EQ(read(dir / "thesis" / "summary.json"), read(f.dir / "full" / "runs" / run.id / "thesis" / "summary.json"));
+  }
+
+  // Resume: half of the runs done (shard 0 of 2), then the rest.
+  BatchOptions half = summary_options(f.dir / "resumed");
+  half.shard = ShardSpec{0, 2};
+  run_batch(plan, half);
+  BatchOptions resume = summary_options(f.dir / "resumed");
+  resume.resume = true;
+  const BatchReport resumed = run_batch(plan, resume);
+  EXPECT_EQ(resumed.skipped, (plan.runs.size() + 1) / 2);
+  EXPECT_EQ(resumed.executed, plan.runs.size() / 2);
+  EXPECT_EQ(without_wall_time(read(f.dir / "resumed" / "results.csv")), reference);
+  // The directory keeps its mode: resuming it with full outputs is refused.
+  BatchOptions mixed = options_for(f.dir / "resumed", 2);
+  mixed.resume = true;
+  EXPECT_THROW(run_batch(plan, mixed), InputError);
+
+  // Shards merged.
+  std::vector<std::string> shards;
+  for (std::size_t i = 0; i < 3; ++i) {
+    BatchOptions o = summary_options(f.dir / ("shard" + std::to_string(i)));
+    o.shard = ShardSpec{i, 3};
+    run_batch(plan, o);
+    shards.push_back(o.out_dir);
+  }
+  const BatchReport merged = merge_batches(shards, (f.dir / "merged").string());
+  EXPECT_TRUE(merged.all_ok());
+  EXPECT_EQ(without_wall_time(read(f.dir / "merged" / "results.csv")), reference);
+  // Shards of different modes are different batches.
+  EXPECT_THROW(merge_batches({shards[0], (f.dir / "full").string()}, (f.dir / "mixed").string()), InputError);
+  EXPECT_FALSE(fs::exists(f.dir / "mixed"));
+  EXPECT_EQ(parse_outputs("full"), Outputs::Full);
+  EXPECT_THROW(parse_outputs("none"), InputError);
+}
+
 TEST(BatchRun, DivergingRunIsRecordedAndTheOthersComplete) {
   const fs::path d = fresh_dir("diverge");
   write(d / "short.toml", kSceneToml);
@@ -482,6 +540,20 @@ TEST(BatchCli, JobsShardsMergeResumeAndExitStatus) {
   ASSERT_EQ(run_trike("batch " + inputs + " --resume --out '" + d + "/s0'", f.dir), 0);
   EXPECT_NE(read(f.dir / "stdout.txt").find("ran 8, skipped 5 complete"), std::string::npos) << read(f.dir / "stdout.txt");
   EXPECT_EQ(without_wall_time(read(f.dir / "s0" / "results.csv")), reference);
+
+  // Summary outputs, in shards merged: the same table, no trajectories.
+  for (int i = 0; i < 2; ++i)
+    ASSERT_EQ(run_trike("batch " + inputs + " --outputs summary --jobs 2 --shard " + std::to_string(i) + "/2 --out '" + d +
+                            "/sum" + std::to_string(i) + "'",
+                        f.dir),
+              0)
+        << read(f.dir / "stderr.txt");
+  ASSERT_EQ(run_trike("batch --merge '" + d + "/sum0' '" + d + "/sum1' --out '" + d + "/summ'", f.dir), 0);
+  EXPECT_EQ(without_wall_time(read(f.dir / "summ" / "results.csv")), reference);
+  std::size_t trajectories = 0;
+  for (const auto& e : fs::recursive_directory_iterator(f.dir / "summ"))
+    trajectories += e.path().filename() == "trajectory.csv";
+  EXPECT_EQ(trajectories, 0u);
 
   // A run that diverges: exit 1, the other runs recorded.
   write(f.dir / "div.toml", "base = \"short.toml\"\n[axes]\n\"robot.frame_mass_kg\" = [20.0, 1e-6]\n");

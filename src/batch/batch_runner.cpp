@@ -26,7 +26,8 @@ fs::path marker_path(const std::string& out_dir, const std::string& id, const st
   return run_dir(out_dir, id) / plant / "result.json";
 }
 
-nlohmann::json manifest_json(const BatchPlan& plan, const std::vector<std::string>& plants, const ShardSpec& shard) {
+nlohmann::json manifest_json(const BatchPlan& plan, const std::vector<std::string>& plants, const ShardSpec& shard,
+                             Outputs outputs) {
   nlohmann::json runs = nlohmann::json::array();
   for (const BatchRun& r : plan.runs)
     runs.push_back({{"index", r.index}, {"id", r.id}, {"scene", r.scene_label}, {"values", r.values}});
@@ -34,12 +35,15 @@ nlohmann::json manifest_json(const BatchPlan& plan, const std::vector<std::strin
           {"plants", plants},
           {"axes", plan.axis_columns},
           {"runs", runs},
+          {"outputs", to_string(outputs)},
           {"shard", {{"index", shard.index}, {"count", shard.count}}}};
 }
 
 bool same_plan(const nlohmann::json& a, const nlohmann::json& b) {
   return a.at("plants") == b.at("plants") && a.at("axes") == b.at("axes") && a.at("runs") == b.at("runs");
 }
+// Manifests written before --outputs existed hold full outputs.
+std::string outputs_of(const nlohmann::json& manifest) { return manifest.value("outputs", std::string("full")); }
 
 std::optional<nlohmann::json> read_manifest(const std::string& dir) {
   std::ifstream in(fs::path(dir) / "batch.json", std::ios::binary);
@@ -65,6 +69,9 @@ void check_out_dir(const std::string& out_dir, const nlohmann::json& manifest) {
     throw InputError("--out: " + out_dir + " is not empty and holds no batch (no readable batch.json); give a new directory");
   if (!same_plan(*existing, manifest))
     throw InputError("--out: " + out_dir + " holds a different batch (other runs, swept keys or plants); give a new directory");
+  if (outputs_of(*existing) != outputs_of(manifest))
+    throw InputError("--outputs " + outputs_of(manifest) + ": " + out_dir + " holds a batch with --outputs " +
+                     outputs_of(*existing) + "; give that, or a new directory");
 }
 
 void write_outputs(const std::string& out_dir, const nlohmann::json& manifest, const std::vector<ResultRow>& rows) {
@@ -91,7 +98,7 @@ struct PairOutcome {
 };
 
 // One (run, plant) pair: simulate, write its directory, then its marker.
-PairOutcome run_pair(const BatchRun& run, const std::string& plant_name, const std::string& out_dir) {
+PairOutcome run_pair(const BatchRun& run, const std::string& plant_name, const std::string& out_dir, Outputs outputs) {
   const auto started = std::chrono::steady_clock::now();
   PairOutcome out{base_row(run, plant_name), std::nullopt};
   ResultRow& row = out.row;
@@ -131,7 +138,8 @@ PairOutcome run_pair(const BatchRun& run, const std::string& plant_name, const s
   try {
     const fs::path dir = run_dir(out_dir, run.id) / plant_name;
     if (result) {
-      write_run_dir(dir.string(), *run.scene, *result, plant_settings_json(plant_name, *run.scene));
+      write_run_dir(dir.string(), *run.scene, *result, plant_settings_json(plant_name, *run.scene),
+                    outputs == Outputs::Full);
     } else {
       fs::create_directories(dir);
     }
@@ -176,6 +184,14 @@ double cost_per_period(const std::string& plant) {
 
 }  // namespace
 
+Outputs parse_outputs(const std::string& text) {
+  if (text == "full") return Outputs::Full;
+  if (text == "summary") return Outputs::Summary;
+  throw InputError("--outputs: unknown value '" + text + "' (valid: full, summary)");
+}
+
+const char* to_string(Outputs outputs) { return outputs == Outputs::Summary ? "summary" : "full"; }
+
 ShardSpec parse_shard(const std::string& text, const std::optional<std::string>& array_task_id) {
   auto number = [&](const std::string& s, const char* what) -> std::size_t {
     if (s.empty() || !std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; }) || s.size() > 9)
@@ -207,7 +223,9 @@ std::vector<ResultRow> collect_rows(const std::string& out_dir, const nlohmann::
                                     const std::vector<std::size_t>& run_indices) {
   const auto plants = manifest.at("plants").get<std::vector<std::string>>();
   const nlohmann::json& runs = manifest.at("runs");
-  const bool with_bullet = std::find(plants.begin(), plants.end(), "bullet") != plants.end();
+  // The deviations come from the trajectories, which summary outputs lack.
+  const bool with_bullet =
+      std::find(plants.begin(), plants.end(), "bullet") != plants.end() && outputs_of(manifest) == "full";
   std::vector<ResultRow> rows;
   for (std::size_t index : run_indices) {
     const nlohmann::json& run = runs.at(index);
@@ -272,7 +290,7 @@ BatchReport run_batch(const BatchPlan& plan, const BatchOptions& options) {
                      std::to_string(options.jobs));
   if (options.shard.count < 1 || options.shard.index >= options.shard.count) throw InputError("--shard: I must be < N");
   if (options.out_dir.empty()) throw InputError("--out: give an output directory");
-  const nlohmann::json manifest = manifest_json(plan, options.plants, options.shard);
+  const nlohmann::json manifest = manifest_json(plan, options.plants, options.shard, options.outputs);
   check_out_dir(options.out_dir, manifest);
 
   fs::create_directories(fs::path(options.out_dir) / "runs");
@@ -320,7 +338,7 @@ BatchReport run_batch(const BatchPlan& plan, const BatchOptions& options) {
   auto worker = [&] {
     for (std::size_t k = next++; k < pending.size(); k = next++) {
       const auto [run_index, plant_index] = pending[k];
-      const PairOutcome done = run_pair(plan.runs[run_index], options.plants[plant_index], options.out_dir);
+      const PairOutcome done = run_pair(plan.runs[run_index], options.plants[plant_index], options.out_dir, options.outputs);
       std::lock_guard<std::mutex> lock(progress_mutex);
       if (done.io_error) io_errors.push_back(*done.io_error);
       ++progress.done;
@@ -350,9 +368,9 @@ BatchReport merge_batches(const std::vector<std::string>& shard_dirs, const std:
   for (const std::string& dir : shard_dirs) {
     std::optional<nlohmann::json> m = read_manifest(dir);
     if (!m) throw InputError("--merge: " + dir + " holds no batch (no readable batch.json)");
-    if (!manifests.empty() && !same_plan(manifests.front(), *m))
+    if (!manifests.empty() && (!same_plan(manifests.front(), *m) || outputs_of(manifests.front()) != outputs_of(*m)))
       throw InputError("--merge: " + dir + " holds a different batch from " + shard_dirs.front() +
-                       " (other runs, swept keys or plants)");
+                       " (other runs, swept keys, plants or --outputs)");
     std::error_code ec;
     if (fs::exists(out_dir, ec) && fs::equivalent(dir, out_dir, ec))
       throw InputError("--merge: the output directory " + out_dir + " is one of the shards");

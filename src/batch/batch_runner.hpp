@@ -6,7 +6,8 @@
 // Output directory:
 //   DIR/batch.json                  the whole plan (ids, swept values, plants) and this shard
 //   DIR/runs/<id>/scene.toml        the resolved scene: `trike run` it to reproduce the run
-//   DIR/runs/<id>/<plant>/          trajectory.csv, summary.json, scene.toml (as `trike run`)
+//   DIR/runs/<id>/<plant>/          trajectory.csv, summary.json, scene.toml (as `trike run`;
+//                                   no trajectory.csv with Outputs::Summary)
 //   DIR/runs/<id>/<plant>/result.json   the row's completion marker, written last
 //   DIR/results.csv, DIR/results.json   one row per run and plant of this shard
 // Every file is written to a temporary name and renamed, and the marker comes
@@ -42,11 +43,19 @@ struct BatchProgress {
   std::chrono::duration<double> elapsed{0.0};
 };
 
+// What each pair writes: Full as `trike run` does; Summary all but the
+// trajectory (so no deviation from Bullet either, which is computed from the
+// trajectories). A directory keeps the mode it was started with.
+enum class Outputs { Full, Summary };
+Outputs parse_outputs(const std::string& text);  // "full" or "summary"; InputError otherwise
+const char* to_string(Outputs outputs);
+
 struct BatchOptions {
   std::vector<std::string> plants;  // factory names, in column order
   unsigned jobs = 1;                // worker threads
   ShardSpec shard;
   bool resume = false;              // skip pairs whose marker exists
+  Outputs outputs = Outputs::Full;
   std::string out_dir;
   // Called after each pair, from a worker thread, one call at a time.
   std::function<void(const BatchProgress&)> on_progress;

@@ -34,6 +34,7 @@ struct BatchOptionsCli {
   unsigned jobs = 1;
   std::string shard;
   bool resume = false;
+  std::string outputs = "full";
   std::vector<std::string> merge;
   std::string out_dir;
   std::string bounds;
@@ -87,7 +88,7 @@ int run(const BatchOptionsCli& o) {
   if (!o.bounds.empty()) (void)batch::check_bounds(o.bounds, {});
   batch::BatchReport report;
   if (!o.merge.empty()) {
-    if (!o.scenes.empty() || !o.sweeps.empty() || !o.shard.empty() || o.resume)
+    if (!o.scenes.empty() || !o.sweeps.empty() || !o.shard.empty() || o.resume || o.outputs != "full")
       throw InputError("--merge joins finished shards: give only --merge DIR... --out DIR (and --bounds)");
     report = batch::merge_batches(o.merge, o.out_dir);
   } else {
@@ -96,6 +97,7 @@ int run(const BatchOptionsCli& o) {
     options.plants = split_plants(o.plants);
     options.jobs = o.jobs == 0 ? std::max(1u, std::thread::hardware_concurrency()) : o.jobs;
     options.resume = o.resume;
+    options.outputs = batch::parse_outputs(o.outputs);
     options.out_dir = o.out_dir;
     if (!o.shard.empty()) {
       const char* task = std::getenv("SLURM_ARRAY_TASK_ID");
@@ -160,6 +162,10 @@ void add_batch_command(CLI::App& app) {
   cmd->add_option("--shard", options->shard,
                   "run only slice I of N (runs with index mod N = I); N alone takes I from SLURM_ARRAY_TASK_ID");
   cmd->add_flag("--resume", options->resume, "skip runs whose results in DIR are complete");
+  cmd->add_option("--outputs", options->outputs,
+                  "full: every run's files as `trike run` writes them; summary: all but trajectory.csv "
+                  "(and so no deviation from Bullet)")
+      ->capture_default_str();
   cmd->add_option("--merge", options->merge, "join these shard directories into --out")->expected(1, -1);
   cmd->add_option("--out", options->out_dir, "output directory")->required();
   cmd->add_option("--bounds", options->bounds, "check the results against a regression bounds file");

@@ -214,13 +214,13 @@ RunResult run_open_loop(const Scene& scene, Plant& plant, ObstacleSensor& sensor
 }
 
 void write_run_dir(const std::string& dir, const Scene& scene, const RunResult& result,
-                   const nlohmann::json& settings) {
+                   const nlohmann::json& settings, bool with_trajectory) {
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw std::runtime_error("cannot create the output directory " + dir + ": " + ec.message());
   const fs::path d(dir);
-  write_file_atomically((d / "trajectory.csv").string(), trajectory_csv(result.rows));
+  if (with_trajectory) write_file_atomically((d / "trajectory.csv").string(), trajectory_csv(result.rows));
   write_file_atomically((d / "scene.toml").string(), scene_to_toml(scene));
   // summary.json last: its presence says the run directory is complete.
   const nlohmann::json summary =
