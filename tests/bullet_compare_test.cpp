@@ -116,6 +116,23 @@ TEST_F(Compare, MetricsAgreeWithTheTrajectoriesItWrote) {
   EXPECT_LT(max_slip, 1e-2);
 }
 
+// --jobs 2 runs the plants side by side; every file is byte-identical to
+// the one --jobs 1 writes (the runs are independent and deterministic).
+TEST_F(Compare, ParallelPlantsWriteWhatSequentialPlantsWrite) {
+  const std::string plants = " --plants thesis,exact,bullet --no-figure";
+  ASSERT_EQ(trike("compare '" + scene_.string() + "' --jobs 1 --out '" + (dir_ / "j1").string() + "'" + plants), 0)
+      << read_text(dir_ / "stderr.txt");
+  ASSERT_EQ(trike("compare '" + scene_.string() + "' --jobs 2 --out '" + (dir_ / "j2").string() + "'" + plants), 0)
+      << read_text(dir_ / "stderr.txt");
+  EXPECT_EQ(read_text(dir_ / "j2" / "compare.json"), read_text(dir_ / "j1" / "compare.json"));
+  for (const char* plant : {"thesis", "exact", "bullet"})
+    for (const char* file : {"trajectory.csv", "summary.json", "scene.toml"}) {
+      const std::string one = read_text(dir_ / "j1" / plant / file);
+      EXPECT_FALSE(one.empty()) << plant << "/" << file;
+      EXPECT_EQ(read_text(dir_ / "j2" / plant / file), one) << plant << "/" << file;
+    }
+}
+
 TEST_F(Compare, RejectsUnknownPlantsBeforeWritingAnything) {
   const fs::path out = dir_ / "out";
   EXPECT_EQ(trike("compare '" + scene_.string() + "' --out '" + out.string() + "' --plants exact,nosuch"), 2);

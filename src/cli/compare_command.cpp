@@ -1,6 +1,8 @@
 #include "cli/compare_command.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <exception>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -10,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <sstream>
+#include <thread>
 
 #include "cli/run_support.hpp"
 #include "render/renderer.hpp"
@@ -44,6 +47,7 @@ struct CompareOptions {
   std::string view = "top";    // view of the video
   std::string size = "1280x720";
   std::string gl = "osmesa";
+  unsigned jobs = 0;           // plants run at a time (0: one per core)
 };
 
 std::vector<std::string> split_plants(const std::string& list) {
@@ -189,6 +193,9 @@ void compare(const CompareOptions& o) {
   // Every input is checked before --out is touched.
   const Scene scene = load_scene(o.scene_path);
   const std::vector<std::string> plants = split_plants(o.plants);
+  // One thread per job: beyond 256 a typo would spawn thousands of threads.
+  if (o.jobs > 256)
+    throw InputError("--jobs: expected an integer in [1, 256] (0: one per core), got " + std::to_string(o.jobs));
   render::RenderOptions render_options;
   render_options.view = render::parse_view(o.view);
   std::tie(render_options.width, render_options.height) = render::parse_size(o.size);
@@ -203,16 +210,40 @@ void compare(const CompareOptions& o) {
   }
   check_output_dir(o.out_dir);
 
+  // The plants are independent and each run deterministic, so running them
+  // on `jobs` threads gives the results of running them one after another;
+  // the slowest (Bullet) starts first. An error is rethrown after all joined,
+  // the first in plant order.
+  std::vector<RunResult> runs(plants.size());
+  std::vector<std::exception_ptr> errors(plants.size());
+  std::vector<std::size_t> order(plants.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_partition(order.begin(), order.end(), [&](std::size_t i) { return plants[i] == "bullet"; });
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t k = next++; k < order.size(); k = next++) {
+      const std::size_t i = order[k];
+      try {
+        std::unique_ptr<Plant> plant = make_plant(plants[i], scene);
+        std::unique_ptr<ObstacleSensor> sensor = make_sensor(scene);
+        ThesisController controller = make_controller(scene);
+        runs[i] = run_closed_loop(scene, *plant, *sensor, controller);
+        const std::string dir = (std::filesystem::path(o.out_dir) / plants[i]).string();
+        write_run_dir(dir, scene, runs[i], plant_settings_json(plants[i], scene));
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    }
+  };
+  const unsigned jobs = o.jobs == 0 ? std::max(1u, std::thread::hardware_concurrency()) : o.jobs;
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < std::min<std::size_t>(jobs, plants.size()); ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
   std::map<std::string, RunResult> results;
-  for (const auto& name : plants) {
-    std::unique_ptr<Plant> plant = make_plant(name, scene);
-    std::unique_ptr<ObstacleSensor> sensor = make_sensor(scene);
-    ThesisController controller = make_controller(scene);
-    RunResult result = run_closed_loop(scene, *plant, *sensor, controller);
-    const std::string dir = (std::filesystem::path(o.out_dir) / name).string();
-    write_run_dir(dir, scene, result, plant_settings_json(name, scene));
-    results.emplace(name, std::move(result));
-  }
+  for (std::size_t i = 0; i < plants.size(); ++i) results.emplace(plants[i], std::move(runs[i]));
 
   nlohmann::json j;
   j["scene"] = scene.name;
@@ -265,6 +296,8 @@ void add_compare_command(CLI::App& app) {
   cmd->add_option("--view", options->view, "view of the video: top or chase")->capture_default_str();
   cmd->add_option("--size", options->size, "video size WxH, even")->capture_default_str();
   cmd->add_option("--gl", options->gl, "offscreen OpenGL backend: osmesa or egl")->capture_default_str();
+  cmd->add_option("--jobs", options->jobs, "plants run at a time (0: one per core); results do not depend on it")
+      ->capture_default_str();
   cmd->callback([options] { compare(*options); });
 }
 
