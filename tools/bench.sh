@@ -1,26 +1,29 @@
 #!/usr/bin/env bash
 # The performance table: runs every Google Benchmark binary of a build
-# (trike_bench_* under the build directory) and the batch scaling of the
-# thesis set (scenes/fig5_*.toml on every plant, --jobs 1 and --jobs 2), and
-# writes a Markdown table, with the machine it ran on, to OUTPUT.
+# (trike_bench_* under the build directory), the batch scaling of the
+# thesis set (scenes/fig5_*.toml on every plant, --jobs 1 and --jobs 2) and
+# the 10 000-run sweep of tools/sweep_bench.sh, and writes a Markdown table,
+# with the machine it ran on, to OUTPUT.
 #
-#   tools/bench.sh OUTPUT.md [--build DIR] [--min-time SECONDS]
+#   tools/bench.sh OUTPUT.md [--build DIR] [--min-time SECONDS] [--no-sweep]
 #
 # DIR defaults to $TRIKE_BUILD_DIR or build/; it must hold a built trike
 # (src/cli/trike) and the benchmark binaries. Builds nothing. Run it on an
 # otherwise idle machine: the numbers are wall and CPU times.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-usage() { sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; }
 
 if [ $# -lt 1 ] || [ "$1" = "-h" ] || [ "$1" = "--help" ]; then usage; [ $# -ge 1 ] && exit 0 || exit 2; fi
 output="$1"; shift
 build="${TRIKE_BUILD_DIR:-$root/build}"
 min_time="0.5"
+sweep=1
 while [ $# -gt 0 ]; do
   case "$1" in
     --build) build="$2"; shift ;;
     --min-time) min_time="$2"; shift ;;
+    --no-sweep) sweep=0 ;;
     *) echo "bench.sh: unknown option '$1' (try --help)" >&2; exit 2 ;;
   esac
   shift
@@ -104,6 +107,13 @@ run_sum="$(awk -F, 'NR > 1 { s += $NF } END { printf("%.2f", s) }' "$work/batch-
   echo "| --jobs 1 | ${wall[1]} s | 1.00 |"
   echo "| --jobs 2 | ${wall[2]} s | $(awk -v a="${wall[1]}" -v b="${wall[2]}" 'BEGIN { printf("%.2f", a / b) }') |"
 } >> "$work/table.md"
+
+# --- Large sweep ----------------------------------------------------------------
+if [ "$sweep" = 1 ]; then
+  echo >> "$work/table.md"
+  "$root/tools/sweep_bench.sh" "$work/sweep.md" --trike "$trike" --jobs 2
+  cat "$work/sweep.md" >> "$work/table.md"
+fi
 
 cp "$work/table.md" "$output"
 echo "== wrote $output" >&2

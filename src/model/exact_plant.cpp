@@ -25,8 +25,8 @@ Vec<N> rk4_step(const F& f, double t, const Vec<N>& y, double h) {
 }
 
 // CM world velocity from the rolling constraints (pose equations).
-Vec2 cm_world_velocity(const TricycleParams& p, const ReferenceState& s, double heading_rad) {
-  return body_to_world(heading_rad) * reference_twist(p, s).cm_velocity_body_mps;
+Vec2 cm_world_velocity(const ReferenceTwist& twist, double heading_rad) {
+  return body_to_world(heading_rad) * twist.cm_velocity_body_mps;
 }
 
 }  // namespace
@@ -77,10 +77,14 @@ void ExactPlant::advance_realistic(double tau1, double steer_cmd, double dt, int
   auto f = [&](double, const Vec<8>& y) {
     const ReferenceState s{y(3), y(4), y(5)};
     const double tau_s = servo_.torque_Nm(steer_cmd, s.steer_rad, s.steer_rate_radps, J);
-    const ReferenceGeneralizedAccel r = reference_generalized_accel(robot_, dynamics_, s, tau1, tau_s);
-    const Vec2 v = cm_world_velocity(robot_, s, y(2));
+    // cos and sin of delta once for both (the values each would compute);
+    // theta-dot = sin(delta) / b u is the twist's yaw rate (the same expression).
+    const double co = std::cos(s.steer_rad), si = std::sin(s.steer_rad);
+    const ReferenceGeneralizedAccel r = reference_generalized_accel(robot_, dynamics_, s, tau1, tau_s, co, si);
+    const ReferenceTwist twist = reference_twist(robot_, s, co, si);
+    const Vec2 v = cm_world_velocity(twist, y(2));
     Vec<8> dy;
-    dy << v.x(), v.y(), std::sin(s.steer_rad) / robot_.wheelbase_m * s.rolling_speed_mps, s.steer_rate_radps,
+    dy << v.x(), v.y(), twist.yaw_rate_radps, s.steer_rate_radps,
         r.rolling_accel_mps2, r.steer_accel_radps2, tau1 * s.rolling_speed_mps / r1, tau_s * s.steer_rate_radps;
     return dy;
   };
@@ -123,9 +127,10 @@ void ExactPlant::advance_ideal(double tau1, double steer_cmd, double dt, int sub
     const ReferenceState s{delta0 + ramp_rate * t_local, y(3), ramp_rate};
     const ReferenceGeneralizedAccel r =
         reference_generalized_accel_prescribed_steer(robot_, dynamics_, s, tau1, 0.0);
-    const Vec2 v = cm_world_velocity(robot_, s, y(2));
+    const ReferenceTwist twist = reference_twist(robot_, s);  // yaw rate sin(delta) / b u, as above
+    const Vec2 v = cm_world_velocity(twist, y(2));
     Vec<6> dy;
-    dy << v.x(), v.y(), std::sin(s.steer_rad) / b * s.rolling_speed_mps, r.rolling_accel_mps2,
+    dy << v.x(), v.y(), twist.yaw_rate_radps, r.rolling_accel_mps2,
         tau1 * s.rolling_speed_mps / r1, r.steer_torque_Nm * ramp_rate;
     return dy;
   };

@@ -31,10 +31,9 @@ struct Lumped {
     K_r = m_w2 + I_w2 / (r2 * r2);
     yaw_group = m * c * c + I_cm + 2.0 * J_r + K_r * 2.0 * half_l * half_l;  // K_r l^2 / 2
   }
-  double M0(double d) const {
-    const double co = std::cos(d), s = std::sin(d);
-    return K_f + (m + 2.0 * K_r) * co * co + yaw_group * s * s / (b * b);
-  }
+  double M0(double d) const { return M0(std::cos(d), std::sin(d)); }
+  // The same from cos delta and sin delta, where the caller has them.
+  double M0(double co, double s) const { return K_f + (m + 2.0 * K_r) * co * co + yaw_group * s * s / (b * b); }
   double M0_slope(double d) const { return std::sin(2.0 * d) * (yaw_group / (b * b) - (m + 2.0 * K_r)); }
 };
 
@@ -125,7 +124,11 @@ double rear_wheel_yaw_inertia_disc_kgm2(const TricycleParams& p) {
 }
 
 ReferenceTwist reference_twist(const TricycleParams& p, const ReferenceState& s) {
-  const double co = std::cos(s.steer_rad), sigma = std::sin(s.steer_rad) / p.wheelbase_m;
+  return reference_twist(p, s, std::cos(s.steer_rad), std::sin(s.steer_rad));
+}
+
+ReferenceTwist reference_twist(const TricycleParams& p, const ReferenceState& s, double co, double sin_steer) {
+  const double sigma = sin_steer / p.wheelbase_m;
   const double u = s.rolling_speed_mps, half_l = p.half_track_m();
   ReferenceTwist t;
   t.yaw_rate_radps = sigma * u;
@@ -153,18 +156,25 @@ double reference_kinetic_energy_J(const TricycleParams& p, const ReferenceDynami
 ReferenceGeneralizedAccel reference_generalized_accel(const TricycleParams& p, const ReferenceDynamicsOptions& o,
                                                       const ReferenceState& s, double drive_torque_Nm,
                                                       double steer_torque_Nm) {
+  return reference_generalized_accel(p, o, s, drive_torque_Nm, steer_torque_Nm, std::cos(s.steer_rad),
+                                     std::sin(s.steer_rad));
+}
+
+ReferenceGeneralizedAccel reference_generalized_accel(const TricycleParams& p, const ReferenceDynamicsOptions& o,
+                                                      const ReferenceState& s, double drive_torque_Nm,
+                                                      double steer_torque_Nm, double co, double si) {
   const Lumped L(p, o);
   const double d = s.steer_rad, u = s.rolling_speed_mps, d_dot = s.steer_rate_radps;
-  const double sigma = std::sin(d) / L.b, sigma_slope = std::cos(d) / L.b;
+  const double sigma = si / L.b, sigma_slope = co / L.b;
   ReferenceGeneralizedAccel g;
   g.steer_torque_Nm = steer_torque_Nm;
   if (o.steer_inertia_coupled) {
     // Kane's equations with delta-ddot eliminated (header comment).
     g.rolling_accel_mps2 =
-        (drive_torque_Nm / L.r1 - sigma * steer_torque_Nm - 0.5 * L.M0_slope(d) * d_dot * u) / L.M0(d);
+        (drive_torque_Nm / L.r1 - sigma * steer_torque_Nm - 0.5 * L.M0_slope(d) * d_dot * u) / L.M0(co, si);
     g.steer_accel_radps2 = steer_torque_Nm / L.J_w1 - sigma * g.rolling_accel_mps2 - sigma_slope * d_dot * u;
   } else {
-    g.rolling_accel_mps2 = (drive_torque_Nm / L.r1 - 0.5 * L.M0_slope(d) * d_dot * u) / L.M0(d);
+    g.rolling_accel_mps2 = (drive_torque_Nm / L.r1 - 0.5 * L.M0_slope(d) * d_dot * u) / L.M0(co, si);
     g.steer_accel_radps2 = steer_torque_Nm / L.J_w1;
   }
   return g;
@@ -177,7 +187,8 @@ ReferenceGeneralizedAccel reference_generalized_accel_prescribed_steer(const Tri
                                                                        double steer_accel_radps2) {
   const Lumped L(p, o);
   const double d = s.steer_rad, u = s.rolling_speed_mps, d_dot = s.steer_rate_radps;
-  const double sigma = std::sin(d) / L.b, sigma_slope = std::cos(d) / L.b;
+  const double si = std::sin(d), co = std::cos(d);  // once: the same values M0(d) would compute
+  const double sigma = si / L.b, sigma_slope = co / L.b;
   ReferenceGeneralizedAccel g;
   g.steer_accel_radps2 = steer_accel_radps2;
   if (o.steer_inertia_coupled) {
@@ -185,10 +196,10 @@ ReferenceGeneralizedAccel reference_generalized_accel_prescribed_steer(const Tri
     // - 1/2 M0' delta-dot u - J sigma (sigma' delta-dot u + delta-ddot); the second gives tau_s.
     g.rolling_accel_mps2 = (drive_torque_Nm / L.r1 - 0.5 * L.M0_slope(d) * d_dot * u -
                             L.J_w1 * sigma * (sigma_slope * d_dot * u + steer_accel_radps2)) /
-                           (L.M0(d) + L.J_w1 * sigma * sigma);
+                           (L.M0(co, si) + L.J_w1 * sigma * sigma);
     g.steer_torque_Nm = L.J_w1 * (sigma * g.rolling_accel_mps2 + sigma_slope * d_dot * u + steer_accel_radps2);
   } else {
-    g.rolling_accel_mps2 = (drive_torque_Nm / L.r1 - 0.5 * L.M0_slope(d) * d_dot * u) / L.M0(d);
+    g.rolling_accel_mps2 = (drive_torque_Nm / L.r1 - 0.5 * L.M0_slope(d) * d_dot * u) / L.M0(co, si);
     g.steer_torque_Nm = L.J_w1 * steer_accel_radps2;
   }
   return g;

@@ -119,6 +119,9 @@ struct ReferenceTwist {
   std::array<double, 3> wheel_rate_radps{0, 0, 0};  // omega_1, omega_2, omega_3
 };
 ReferenceTwist reference_twist(const TricycleParams& p, const ReferenceState& s);
+// The same from cos and sin of s.steer_rad, for a caller that has them (an
+// integrator evaluating several functions of one state): identical results.
+ReferenceTwist reference_twist(const TricycleParams& p, const ReferenceState& s, double cos_steer, double sin_steer);
 
 // M0(delta) and dM0/d delta of the header comment, kg and kg/rad.
 double reference_rolling_mass_kg(const TricycleParams& p, const ReferenceDynamicsOptions& o, double steer_rad);
@@ -153,6 +156,9 @@ struct ReferenceGeneralizedAccel {
 ReferenceGeneralizedAccel reference_generalized_accel(const TricycleParams& p, const ReferenceDynamicsOptions& o,
                                                       const ReferenceState& s, double drive_torque_Nm,
                                                       double steer_torque_Nm);
+ReferenceGeneralizedAccel reference_generalized_accel(const TricycleParams& p, const ReferenceDynamicsOptions& o,
+                                                      const ReferenceState& s, double drive_torque_Nm,
+                                                      double steer_torque_Nm, double cos_steer, double sin_steer);
 ReferenceGeneralizedAccel reference_generalized_accel_prescribed_steer(const TricycleParams& p,
                                                                        const ReferenceDynamicsOptions& o,
                                                                        const ReferenceState& s,

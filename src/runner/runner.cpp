@@ -165,8 +165,9 @@ RunResult run_loop(const Scene& scene, Plant& plant, ObstacleSensor& sensor, Com
     }
     row.drive_torque_Nm = report.applied_drive_torque_Nm;
     if (report.forces) row.forces = *report.forces;
-    for (const auto& [name, value] : report.extras)
-      if (std::isfinite(value)) row.extras[name] = value;  // a missing cell rather than NaN
+    // A missing cell rather than NaN; the report's map is moved, not copied.
+    row.extras = std::move(report.extras);
+    std::erase_if(row.extras, [](const auto& entry) { return !std::isfinite(entry.second); });
     summary.max_abs_drive_torque_Nm = std::max(summary.max_abs_drive_torque_Nm, std::abs(row.drive_torque_Nm));
     result.rows.push_back(std::move(row));
   }
