@@ -165,8 +165,9 @@ RunResult run_loop(const Scene& scene, Plant& plant, ObstacleSensor& sensor, Com
     }
     row.drive_torque_Nm = report.applied_drive_torque_Nm;
     if (report.forces) row.forces = *report.forces;
-    for (const auto& [name, value] : report.extras)
-      if (std::isfinite(value)) row.extras[name] = value;  // a missing cell rather than NaN
+    // A missing cell rather than NaN; the report's map is moved, not copied.
+    row.extras = std::move(report.extras);
+    std::erase_if(row.extras, [](const auto& entry) { return !std::isfinite(entry.second); });
     summary.max_abs_drive_torque_Nm = std::max(summary.max_abs_drive_torque_Nm, std::abs(row.drive_torque_Nm));
     result.rows.push_back(std::move(row));
   }
@@ -214,13 +215,13 @@ RunResult run_open_loop(const Scene& scene, Plant& plant, ObstacleSensor& sensor
 }
 
 void write_run_dir(const std::string& dir, const Scene& scene, const RunResult& result,
-                   const nlohmann::json& settings) {
+                   const nlohmann::json& settings, bool with_trajectory) {
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw std::runtime_error("cannot create the output directory " + dir + ": " + ec.message());
   const fs::path d(dir);
-  write_file_atomically((d / "trajectory.csv").string(), trajectory_csv(result.rows));
+  if (with_trajectory) write_file_atomically((d / "trajectory.csv").string(), trajectory_csv(result.rows));
   write_file_atomically((d / "scene.toml").string(), scene_to_toml(scene));
   // summary.json last: its presence says the run directory is complete.
   const nlohmann::json summary =
