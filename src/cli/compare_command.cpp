@@ -1,6 +1,8 @@
 #include "cli/compare_command.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <exception>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -10,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <sstream>
+#include <thread>
 
 #include "cli/run_support.hpp"
 #include "recording/output_path.hpp"
@@ -38,6 +41,7 @@ struct CompareOptions {
   std::string view = "top";    // view of the video
   std::string size = "1280x720";
   std::string gl = "osmesa";
+  unsigned jobs = 0;           // plants run at a time (0: one per core)
 };
 
 std::vector<std::string> split_plants(const std::string& list) {
@@ -124,6 +128,9 @@ void compare(const CompareOptions& o) {
       std::all_of(plants.begin(), plants.end(), [](const std::string& p) { return p == "thesis"; }))
     throw InputError("--laws: the thesis loop runs the thesis law only, so --plants thesis with --laws " + o.laws +
                      " runs nothing");
+  // One thread per job: beyond 256 a typo would spawn thousands of threads.
+  if (o.jobs > 256)
+    throw InputError("--jobs: expected an integer in [1, 256] (0: one per core), got " + std::to_string(o.jobs));
   render::RenderOptions render_options;
   render_options.view = render::parse_view(o.view);
   std::tie(render_options.width, render_options.height) = render::parse_size(o.size);
@@ -164,24 +171,59 @@ void compare(const CompareOptions& o) {
   for (const char* name : {"compare.json", "compare.png"})
     check_not_an_input("--out", (std::filesystem::path(o.out_dir) / name).string(), {o.scene_path});
 
-  std::map<std::string, RunResult> results;
-  std::vector<std::string> run_names;
+  // Every (plant, law) run, in order: its name, plant and scene.
+  struct Job {
+    std::string name, plant;
+    Scene scene;
+  };
+  std::vector<Job> job_list;
   for (const Group& g : groups) {
     Scene s = scene;
     if (!g.suffix.empty()) {
       s.law.law = g.suffix == "-curvature" ? ControlLaw::Curvature : ControlLaw::Thesis;
       if (s.law.law == ControlLaw::Curvature) s.law.block_b_accel = BlockBAccel::Command;  // thesis law only
     }
-    for (size_t i = 0; i < g.runs.size(); ++i) {
-      std::unique_ptr<Plant> plant = make_plant(g.plants[i], s);
-      std::unique_ptr<ObstacleSensor> sensor = make_sensor(s);
-      ThesisController controller = make_controller(s);
-      RunResult result = run_closed_loop(s, *plant, *sensor, controller);
-      const std::string dir = (std::filesystem::path(o.out_dir) / g.runs[i]).string();
-      write_run_dir(dir, s, result, plant_settings_json(g.plants[i], s));
-      results.emplace(g.runs[i], std::move(result));
-      run_names.push_back(g.runs[i]);
+    for (size_t i = 0; i < g.runs.size(); ++i) job_list.push_back({g.runs[i], g.plants[i], s});
+  }
+
+  // The runs are independent and each deterministic, so running them on
+  // `jobs` threads gives the results of running them one after another; the
+  // slowest (Bullet) start first. An error is rethrown after all joined, the
+  // first in run order.
+  std::vector<RunResult> runs(job_list.size());
+  std::vector<std::exception_ptr> errors(job_list.size());
+  std::vector<std::size_t> order(job_list.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_partition(order.begin(), order.end(), [&](std::size_t i) { return job_list[i].plant == "bullet"; });
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t k = next++; k < order.size(); k = next++) {
+      const std::size_t i = order[k];
+      const Job& job = job_list[i];
+      try {
+        std::unique_ptr<Plant> plant = make_plant(job.plant, job.scene);
+        std::unique_ptr<ObstacleSensor> sensor = make_sensor(job.scene);
+        ThesisController controller = make_controller(job.scene);
+        runs[i] = run_closed_loop(job.scene, *plant, *sensor, controller);
+        const std::string dir = (std::filesystem::path(o.out_dir) / job.name).string();
+        write_run_dir(dir, job.scene, runs[i], plant_settings_json(job.plant, job.scene));
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
     }
+  };
+  const unsigned jobs = o.jobs == 0 ? std::max(1u, std::thread::hardware_concurrency()) : o.jobs;
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < std::min<std::size_t>(jobs, job_list.size()); ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
+  std::map<std::string, RunResult> results;
+  std::vector<std::string> run_names;
+  for (std::size_t i = 0; i < job_list.size(); ++i) {
+    results.emplace(job_list[i].name, std::move(runs[i]));
+    run_names.push_back(job_list[i].name);
   }
 
   const nlohmann::json j = compare_json(scene.name, run_names, results, laws);
@@ -226,6 +268,8 @@ void add_compare_command(CLI::App& app) {
   cmd->add_option("--view", options->view, "view of the video: top or chase")->capture_default_str();
   cmd->add_option("--size", options->size, "video size WxH, even")->capture_default_str();
   cmd->add_option("--gl", options->gl, "offscreen OpenGL backend: osmesa or egl")->capture_default_str();
+  cmd->add_option("--jobs", options->jobs, "plants run at a time (0: one per core); results do not depend on it")
+      ->capture_default_str();
   cmd->callback([options] { compare(*options); });
 }
 
