@@ -45,6 +45,16 @@ std::optional<int> steps_of(const nlohmann::json& j, const std::string& path) {
   return static_cast<int>(*v);
 }
 
+// A count of events over the rows of a run (at most one per control period).
+std::optional<int> count_of(const nlohmann::json& j, const char* key, const std::string& path) {
+  const std::optional<double> v = finite_of(j, key, path);
+  if (!v) return std::nullopt;
+  if (*v < 0.0 || *v > static_cast<double>(kMaxControlPeriods) + 1.0 || *v != std::floor(*v))
+    throw InputError(path + ": " + key + ": expected an integer in [0, " + std::to_string(kMaxControlPeriods + 1) +
+                     "], got " + j.at(key).dump());
+  return static_cast<int>(*v);
+}
+
 }  // namespace
 
 bool ResultRow::ok() const {
@@ -66,7 +76,8 @@ std::vector<std::string> results_columns(const std::vector<std::string>& axis_co
   for (const char* name : {"outcome", "reach_time_s", "min_clearance_m", "path_length_m", "final_position_error_m",
                            "max_abs_drive_torque_Nm", "steps", "expect_held", "reason",
                            "max_position_deviation_from_bullet_m", "final_position_deviation_from_bullet_m",
-                           "reach_time_deviation_from_bullet_s", "wall_time_s"})
+                           "reach_time_deviation_from_bullet_s", "infeasible_accel_rms_mps2",
+                           "forward_speed_reversals", "stops", "heading_turned_rad", "wall_time_s"})
     c.emplace_back(name);
   return c;
 }
@@ -91,6 +102,10 @@ std::string results_csv(const std::vector<std::string>& axis_columns, const std:
     cells.push_back(cell(r.max_position_deviation_from_bullet_m));
     cells.push_back(cell(r.final_position_deviation_from_bullet_m));
     cells.push_back(cell(r.reach_time_deviation_from_bullet_s));
+    cells.push_back(cell(r.infeasible_accel_rms_mps2));
+    cells.push_back(r.forward_speed_reversals ? std::to_string(*r.forward_speed_reversals) : "");
+    cells.push_back(r.stops ? std::to_string(*r.stops) : "");
+    cells.push_back(cell(r.heading_turned_rad));
     cells.push_back(cell(r.wall_time_s));
     for (std::size_t i = 0; i < cells.size(); ++i) o << (i ? "," : "") << csv_cell(cells[i]);
     o << "\n";
@@ -116,6 +131,10 @@ nlohmann::json marker_json(const ResultRow& r) {
   j["steps"] = or_null(r.steps);
   j["expect_held"] = or_null(r.expect_held);
   j["expected_outcome"] = or_null(r.expected_outcome);
+  j["infeasible_accel_rms_mps2"] = or_null(r.infeasible_accel_rms_mps2);
+  j["forward_speed_reversals"] = or_null(r.forward_speed_reversals);
+  j["stops"] = or_null(r.stops);
+  j["heading_turned_rad"] = or_null(r.heading_turned_rad);
   j["wall_time_s"] = or_null(r.wall_time_s);
   return j;
 }
@@ -144,6 +163,10 @@ std::optional<ResultRow> read_marker(const std::string& path, const std::string&
     r.steps = steps_of(j, path);
     r.expect_held = optional_of<bool>(j, "expect_held");
     r.expected_outcome = optional_of<std::string>(j, "expected_outcome");
+    r.infeasible_accel_rms_mps2 = finite_of(j, "infeasible_accel_rms_mps2", path);
+    r.forward_speed_reversals = count_of(j, "forward_speed_reversals", path);
+    r.stops = count_of(j, "stops", path);
+    r.heading_turned_rad = finite_of(j, "heading_turned_rad", path);
     r.wall_time_s = finite_of(j, "wall_time_s", path);
     return r;
   } catch (const nlohmann::json::exception&) {

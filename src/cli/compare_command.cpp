@@ -23,6 +23,9 @@
 
 // compare.json (its keys: runner/compare.hpp) is written next to one run
 // directory per plant.
+// With --laws L1,L2 every plant but the thesis loop runs every law (runs
+// named <plant>-<law>; the thesis loop's v += a dt is the thesis law, so it
+// runs that one only, as "thesis-thesis").
 
 namespace trike::cli {
 
@@ -32,6 +35,7 @@ struct CompareOptions {
   std::string scene_path;
   std::string out_dir;
   std::string plants = "thesis,exact,bullet";
+  std::string laws;            // empty: the scene's controller.law, runs named <plant>
   bool figure = true;          // DIR/compare.png
   std::string video;           // optional MP4/GIF path
   std::string view = "top";    // view of the video
@@ -60,6 +64,21 @@ std::vector<std::string> split_plants(const std::string& list) {
   return out;
 }
 
+std::vector<std::string> split_laws(const std::string& list) {
+  std::vector<std::string> out;
+  std::stringstream ss(list);
+  std::string name;
+  while (std::getline(ss, name, ',')) {
+    if (name.empty()) continue;
+    if (name != "thesis" && name != "curvature")
+      throw InputError("--laws: unknown law '" + name + "' (valid: thesis, curvature)");
+    if (std::find(out.begin(), out.end(), name) != out.end()) throw InputError("--laws: '" + name + "' listed twice");
+    out.push_back(name);
+  }
+  if (!list.empty() && out.empty()) throw InputError("--laws: no law given");
+  return out;
+}
+
 std::string fmt(const nlohmann::json& v, int precision = 3) {
   if (v.is_null()) return "-";
   if (v.is_string()) return v.get<std::string>();
@@ -70,11 +89,11 @@ std::string fmt(const nlohmann::json& v, int precision = 3) {
 
 void print_table(const nlohmann::json& j) {
   std::cout << "compare " << printable(j["scene"].get<std::string>()) << "\n";
-  std::cout << std::left << std::setw(8) << "plant" << std::setw(10) << "outcome" << std::setw(10) << "reach_s"
+  std::cout << std::left << std::setw(18) << "run" << std::setw(10) << "outcome" << std::setw(10) << "reach_s"
             << std::setw(10) << "path_m" << std::setw(12) << "clearance_m" << "\n";
   for (const auto& name : j["plants"]) {
     const auto& r = j["runs"][name.get<std::string>()];
-    std::cout << std::left << std::setw(8) << name.get<std::string>() << std::setw(10) << fmt(r["outcome"])
+    std::cout << std::left << std::setw(18) << name.get<std::string>() << std::setw(10) << fmt(r["outcome"])
               << std::setw(10) << fmt(r["reach_time_s"], 2) << std::setw(10) << fmt(r["path_length_m"], 2)
               << std::setw(12) << fmt(r["min_clearance_m"]) << "\n";
   }
@@ -85,14 +104,17 @@ void print_table(const nlohmann::json& j) {
               << fmt(p["reach_time_difference_s"], 2) << " s; torque rms diff "
               << fmt(p["drive_torque_rms_difference_Nm"]) << " N m\n";
   }
-  if (j.contains("bullet")) {
-    const auto& b = j["bullet"];
-    std::cout << "bullet: max lateral slip " << std::scientific << std::setprecision(2)
+  for (const auto& item : j["bullet_runs"].items()) {
+    const auto& b = item.value();
+    std::cout << item.key() << ": max lateral slip " << std::scientific << std::setprecision(2)
               << b["max_lateral_slip_mps"].get<double>() << " m/s; G vs Block B rms " << std::fixed
               << std::setprecision(3) << b["contact_G_vs_block_b_rms_N"].get<double>() << " N (rear side summed "
               << b["contact_G_vs_block_b_rms_rear_side_sum_N"].get<double>() << " N); accel residual rms "
               << b["accel_residual_rms_mps2"].get<double>() << " of " << b["accel_cmd_rms_mps2"].get<double>()
-              << " m/s^2\n";
+              << " m/s^2 (vs feasible part " << b["accel_residual_vs_feasible_rms_mps2"].get<double>()
+              << ", vs Block B input " << b["accel_residual_vs_block_b_input_rms_mps2"].get<double>()
+              << "); G vs Block B fed the feasible part " << b["contact_G_vs_block_b_feasible_rms_N"].get<double>()
+              << " N\n";
   }
   std::cout.flush();
 }
@@ -101,6 +123,11 @@ void compare(const CompareOptions& o) {
   // Every input is checked before --out is touched.
   const Scene scene = load_scene(o.scene_path);
   const std::vector<std::string> plants = split_plants(o.plants);
+  const std::vector<std::string> laws = split_laws(o.laws);
+  if (!laws.empty() && std::find(laws.begin(), laws.end(), "thesis") == laws.end() &&
+      std::all_of(plants.begin(), plants.end(), [](const std::string& p) { return p == "thesis"; }))
+    throw InputError("--laws: the thesis loop runs the thesis law only, so --plants thesis with --laws " + o.laws +
+                     " runs nothing");
   // One thread per job: beyond 256 a typo would spawn thousands of threads.
   if (o.jobs > 256)
     throw InputError("--jobs: expected an integer in [1, 256] (0: one per core), got " + std::to_string(o.jobs));
@@ -118,31 +145,68 @@ void compare(const CompareOptions& o) {
     check_output_file("--video", o.video, /*create_parents=*/true);
     check_not_an_input("--video", o.video, {o.scene_path});
   }
+  // One group of runs per law (a single group named by plant without --laws).
+  struct Group {
+    std::string suffix;         // "" or "-<law>"
+    std::vector<std::string> runs, plants;
+  };
+  std::vector<Group> groups;
+  if (laws.empty()) {
+    groups.push_back({"", plants, plants});
+  } else {
+    for (const auto& law : laws) {
+      Group g{"-" + law, {}, {}};
+      for (const auto& plant : plants)
+        if (plant != "thesis" || law == "thesis") {
+          g.runs.push_back(plant + g.suffix);
+          g.plants.push_back(plant);
+        }
+      if (!g.runs.empty()) groups.push_back(g);
+    }
+  }
+
   check_output_dir(o.out_dir);
-  for (const auto& name : plants) check_output_dir((std::filesystem::path(o.out_dir) / name).string(), {o.scene_path});
+  for (const Group& g : groups)
+    for (const auto& name : g.runs) check_output_dir((std::filesystem::path(o.out_dir) / name).string(), {o.scene_path});
   for (const char* name : {"compare.json", "compare.png"})
     check_not_an_input("--out", (std::filesystem::path(o.out_dir) / name).string(), {o.scene_path});
 
-  // The plants are independent and each run deterministic, so running them
-  // on `jobs` threads gives the results of running them one after another;
-  // the slowest (Bullet) starts first. An error is rethrown after all joined,
-  // the first in plant order.
-  std::vector<RunResult> runs(plants.size());
-  std::vector<std::exception_ptr> errors(plants.size());
-  std::vector<std::size_t> order(plants.size());
+  // Every (plant, law) run, in order: its name, plant and scene.
+  struct Job {
+    std::string name, plant;
+    Scene scene;
+  };
+  std::vector<Job> job_list;
+  for (const Group& g : groups) {
+    Scene s = scene;
+    if (!g.suffix.empty()) {
+      s.law.law = g.suffix == "-curvature" ? ControlLaw::Curvature : ControlLaw::Thesis;
+      if (s.law.law == ControlLaw::Curvature) s.law.block_b_accel = BlockBAccel::Command;  // thesis law only
+    }
+    for (size_t i = 0; i < g.runs.size(); ++i) job_list.push_back({g.runs[i], g.plants[i], s});
+  }
+
+  // The runs are independent and each deterministic, so running them on
+  // `jobs` threads gives the results of running them one after another; the
+  // slowest (Bullet) start first. An error is rethrown after all joined, the
+  // first in run order.
+  std::vector<RunResult> runs(job_list.size());
+  std::vector<std::exception_ptr> errors(job_list.size());
+  std::vector<std::size_t> order(job_list.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_partition(order.begin(), order.end(), [&](std::size_t i) { return plants[i] == "bullet"; });
+  std::stable_partition(order.begin(), order.end(), [&](std::size_t i) { return job_list[i].plant == "bullet"; });
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
     for (std::size_t k = next++; k < order.size(); k = next++) {
       const std::size_t i = order[k];
+      const Job& job = job_list[i];
       try {
-        std::unique_ptr<Plant> plant = make_plant(plants[i], scene);
-        std::unique_ptr<ObstacleSensor> sensor = make_sensor(scene);
-        ThesisController controller = make_controller(scene);
-        runs[i] = run_closed_loop(scene, *plant, *sensor, controller);
-        const std::string dir = (std::filesystem::path(o.out_dir) / plants[i]).string();
-        write_run_dir(dir, scene, runs[i], plant_settings_json(plants[i], scene));
+        std::unique_ptr<Plant> plant = make_plant(job.plant, job.scene);
+        std::unique_ptr<ObstacleSensor> sensor = make_sensor(job.scene);
+        ThesisController controller = make_controller(job.scene);
+        runs[i] = run_closed_loop(job.scene, *plant, *sensor, controller);
+        const std::string dir = (std::filesystem::path(o.out_dir) / job.name).string();
+        write_run_dir(dir, job.scene, runs[i], plant_settings_json(job.plant, job.scene));
       } catch (...) {
         errors[i] = std::current_exception();
       }
@@ -150,15 +214,19 @@ void compare(const CompareOptions& o) {
   };
   const unsigned jobs = o.jobs == 0 ? std::max(1u, std::thread::hardware_concurrency()) : o.jobs;
   std::vector<std::thread> pool;
-  for (unsigned t = 1; t < std::min<std::size_t>(jobs, plants.size()); ++t) pool.emplace_back(worker);
+  for (unsigned t = 1; t < std::min<std::size_t>(jobs, job_list.size()); ++t) pool.emplace_back(worker);
   worker();
   for (std::thread& t : pool) t.join();
   for (const std::exception_ptr& e : errors)
     if (e) std::rethrow_exception(e);
   std::map<std::string, RunResult> results;
-  for (std::size_t i = 0; i < plants.size(); ++i) results.emplace(plants[i], std::move(runs[i]));
+  std::vector<std::string> run_names;
+  for (std::size_t i = 0; i < job_list.size(); ++i) {
+    results.emplace(job_list[i].name, std::move(runs[i]));
+    run_names.push_back(job_list[i].name);
+  }
 
-  const nlohmann::json j = compare_json(scene.name, plants, results);
+  const nlohmann::json j = compare_json(scene.name, run_names, results, laws);
 
   const std::filesystem::path path = std::filesystem::path(o.out_dir) / "compare.json";
   const std::filesystem::path tmp = path.string() + ".tmp";
@@ -186,11 +254,15 @@ void add_compare_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "compare",
       "Run a scene closed loop on several plants and compare them against Bullet.\n"
-      "Writes DIR/<plant>/ run directories, DIR/compare.json and DIR/compare.png; prints a table.\n"
+      "Writes DIR/<plant>/ run directories (DIR/<plant>-<law>/ with --laws), DIR/compare.json and\n"
+      "DIR/compare.png; prints a table.\n"
       "Exit 0 when the runs happened (whatever their outcomes), 2 on bad input.");
   cmd->add_option("scene", options->scene_path, "scene file (TOML, keys in scenes/README.md)")->required();
   cmd->add_option("--out", options->out_dir, "output directory (created after the inputs are checked)")->required();
   cmd->add_option("--plants", options->plants, "comma-separated plants")->capture_default_str();
+  cmd->add_option("--laws", options->laws,
+                  "comma-separated control laws (thesis, curvature): every plant but the thesis loop runs each, "
+                  "runs named <plant>-<law>");
   cmd->add_flag("!--no-figure", options->figure, "do not write DIR/compare.png (top view of every plant)");
   cmd->add_option("--video", options->video, "also write this video of the runs (.mp4 or .gif)");
   cmd->add_option("--view", options->view, "view of the video: top or chase")->capture_default_str();

@@ -50,6 +50,13 @@ TrajectoryTable trajectory_table(const std::vector<RunRecord>& rows) {
     } else {
       skip(3);
     }
+    if (r.accel_feasible_world_mps2) {
+      put(r.accel_feasible_world_mps2->x());
+      put(r.accel_feasible_world_mps2->y());
+    } else {
+      skip(2);
+    }
+    put(r.rolling_speed_mps);
     // The extra columns and each row's extras are both sorted by name: one merge walk.
     std::size_t e = fixed;
     for (const auto& [name, value] : r.extras) {

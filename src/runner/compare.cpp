@@ -1,6 +1,7 @@
 #include "runner/compare.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -17,7 +18,11 @@ nlohmann::json run_json(const RunSummary& s) {
           {"min_clearance_m", optional_json(s.min_clearance_m)},
           {"path_length_m", s.path_length_m},
           {"final_position_error_m", s.final_position_error_m},
-          {"steps", s.steps}};
+          {"steps", s.steps},
+          {"infeasible_accel_rms_mps2", optional_json(s.infeasible_accel_rms_mps2)},
+          {"forward_speed_reversals", s.forward_speed_reversals},
+          {"stops", s.stops},
+          {"heading_turned_rad", s.heading_turned_rad}};
 }
 
 nlohmann::json pair_json(const std::string& a_name, const RunResult& a, const std::string& b_name,
@@ -54,61 +59,92 @@ double extra(const RunRecord& r, const std::string& name) {
   return it == r.extras.end() ? std::nan("") : it->second;
 }
 
+// Squared differences of the engine's G from Block B's (per wheel, and with
+// the rear side forces summed), accumulated over rows.
+struct GDifference {
+  double sq = 0.0, side_sq = 0.0;
+  int rows = 0;
+  void add(const WheelForces& engine, const std::array<Vec2, 3>& block_b) {
+    for (size_t w = 0; w < 3; ++w) sq += (engine.friction_N[w] - block_b[w]).squaredNorm() / 3.0;
+    side_sq += (engine.friction_N[0] - block_b[0]).squaredNorm() +
+               std::pow(engine.friction_N[1].x() - block_b[1].x(), 2) +
+               std::pow(engine.friction_N[2].x() - block_b[2].x(), 2) +
+               std::pow(engine.friction_N[1].y() + engine.friction_N[2].y() - block_b[1].y() - block_b[2].y(), 2);
+    ++rows;
+  }
+};
+
 nlohmann::json bullet_json(const RunResult& bullet) {
-  double max_slip = 0.0, g_sq = 0.0, g_side_sq = 0.0, a_sq = 0.0, a_cmd_sq = 0.0;
-  int g_rows = 0, a_rows = 0;
+  double max_slip = 0.0, a_sq = 0.0, a_cmd_sq = 0.0, a_feasible_sq = 0.0, a_block_b_sq = 0.0;
+  int a_rows = 0;
+  GDifference as_run, fed_feasible;
   for (const RunRecord& r : bullet.rows) {
     if (r.extras.empty()) continue;  // the last row: nothing applied
     for (int w = 1; w <= 3; ++w) max_slip = std::max(max_slip, std::abs(extra(r, "slip_lat" + std::to_string(w) + "_mps")));
     if (r.forces) {
-      for (int w = 0; w < 3; ++w) {
-        const Vec2 block_b(extra(r, "blockb_Gx" + std::to_string(w + 1) + "_N"),
-                           extra(r, "blockb_Gy" + std::to_string(w + 1) + "_N"));
-        g_sq += (r.forces->friction_N[static_cast<size_t>(w)] - block_b).squaredNorm() / 3.0;
-      }
-      const Vec2 front_bb(extra(r, "blockb_Gx1_N"), extra(r, "blockb_Gy1_N"));
-      const double rear_side_engine = r.forces->friction_N[1].y() + r.forces->friction_N[2].y();
-      const double rear_side_bb = extra(r, "blockb_Gy2_N") + extra(r, "blockb_Gy3_N");
-      g_side_sq += (r.forces->friction_N[0] - front_bb).squaredNorm() +
-                   std::pow(r.forces->friction_N[1].x() - extra(r, "blockb_Gx2_N"), 2) +
-                   std::pow(r.forces->friction_N[2].x() - extra(r, "blockb_Gx3_N"), 2) +
-                   std::pow(rear_side_engine - rear_side_bb, 2);
-      ++g_rows;
+      std::array<Vec2, 3> block_b;
+      for (int w = 0; w < 3; ++w)
+        block_b[static_cast<size_t>(w)] = Vec2(extra(r, "blockb_Gx" + std::to_string(w + 1) + "_N"),
+                                               extra(r, "blockb_Gy" + std::to_string(w + 1) + "_N"));
+      as_run.add(*r.forces, block_b);
+      if (r.block_b_feasible_forces) fed_feasible.add(*r.forces, r.block_b_feasible_forces->friction_N);
     }
     if (r.accel_cmd_world_mps2) {
       const Vec2 real(extra(r, "accel_real_x_mps2"), extra(r, "accel_real_y_mps2"));
       a_sq += (real - *r.accel_cmd_world_mps2).squaredNorm();
       a_cmd_sq += r.accel_cmd_world_mps2->squaredNorm();
+      if (r.accel_feasible_world_mps2) a_feasible_sq += (real - *r.accel_feasible_world_mps2).squaredNorm();
+      if (r.accel_block_b_world_mps2) a_block_b_sq += (real - *r.accel_block_b_world_mps2).squaredNorm();
       ++a_rows;
     }
   }
   auto rms = [](double sum_sq, int n) { return n > 0 ? std::sqrt(sum_sq / n) : 0.0; };
   return {{"max_lateral_slip_mps", max_slip},
-          {"contact_G_vs_block_b_rms_N", rms(g_sq, g_rows)},
-          {"contact_G_vs_block_b_rms_rear_side_sum_N", rms(g_side_sq / 3.0, g_rows)},
+          {"contact_G_vs_block_b_rms_N", rms(as_run.sq, as_run.rows)},
+          {"contact_G_vs_block_b_rms_rear_side_sum_N", rms(as_run.side_sq / 3.0, as_run.rows)},
+          {"contact_G_vs_block_b_feasible_rms_N", rms(fed_feasible.sq, fed_feasible.rows)},
+          {"contact_G_vs_block_b_feasible_rms_rear_side_sum_N", rms(fed_feasible.side_sq / 3.0, fed_feasible.rows)},
           {"accel_residual_rms_mps2", rms(a_sq, a_rows)},
-          {"accel_cmd_rms_mps2", rms(a_cmd_sq, a_rows)}};
+          {"accel_cmd_rms_mps2", rms(a_cmd_sq, a_rows)},
+          {"accel_residual_vs_feasible_rms_mps2", rms(a_feasible_sq, a_rows)},
+          {"accel_residual_vs_block_b_input_rms_mps2", rms(a_block_b_sq, a_rows)}};
 }
 
 }  // namespace
 
 nlohmann::json compare_json(const std::string& scene_name, const std::vector<std::string>& plants,
-                            const std::map<std::string, RunResult>& results) {
+                            const std::map<std::string, RunResult>& results, const std::vector<std::string>& laws) {
   nlohmann::json j;
   j["scene"] = scene_name;
   j["plants"] = plants;
+  if (!laws.empty()) j["laws"] = laws;
   for (const auto& name : plants) j["runs"][name] = run_json(results.at(name).summary);
   j["pairs"] = nlohmann::json::array();
-  const bool has_bullet = results.count("bullet") > 0;
-  for (size_t a = 0; a < plants.size(); ++a) {
-    if (has_bullet) {
-      if (plants[a] != "bullet") j["pairs"].push_back(pair_json(plants[a], results.at(plants[a]), "bullet", results.at("bullet")));
-    } else {
-      for (size_t b = a + 1; b < plants.size(); ++b)
-        j["pairs"].push_back(pair_json(plants[a], results.at(plants[a]), plants[b], results.at(plants[b])));
-    }
+  j["bullet_runs"] = nlohmann::json::object();
+  // One group of runs per law (all runs, Bullet's named "bullet", without laws).
+  std::vector<std::string> suffixes = {""};
+  if (!laws.empty()) {
+    suffixes.clear();
+    for (const auto& law : laws) suffixes.push_back("-" + law);
   }
-  if (has_bullet) j["bullet"] = bullet_json(results.at("bullet"));
+  for (const std::string& suffix : suffixes) {
+    std::vector<std::string> runs;
+    for (const auto& name : plants)
+      if (suffix.empty() || (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0))
+        runs.push_back(name);
+    const std::string bullet = "bullet" + suffix;
+    const bool has_bullet = results.count(bullet) > 0 && std::find(runs.begin(), runs.end(), bullet) != runs.end();
+    for (size_t a = 0; a < runs.size(); ++a) {
+      if (has_bullet) {
+        if (runs[a] != bullet) j["pairs"].push_back(pair_json(runs[a], results.at(runs[a]), bullet, results.at(bullet)));
+      } else {
+        for (size_t b = a + 1; b < runs.size(); ++b)
+          j["pairs"].push_back(pair_json(runs[a], results.at(runs[a]), runs[b], results.at(runs[b])));
+      }
+    }
+    if (has_bullet) j["bullet_runs"][bullet] = bullet_json(results.at(bullet));
+  }
+  if (j["bullet_runs"].size() == 1) j["bullet"] = j["bullet_runs"].begin().value();
   return j;
 }
 
