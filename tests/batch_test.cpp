@@ -150,11 +150,13 @@ TEST(SweepPlan, RangesExpandAsWritten) {
   EXPECT_EQ(plan.runs[0].values, (std::vector<std::string>{"ideal", "0.5", "0", "0", "0"}));
   EXPECT_EQ(plan.runs[1].values, (std::vector<std::string>{"ideal", "0.5", "0", "0", "45"}));
   EXPECT_EQ(plan.runs.back().values[2], "0.75");
-  ASSERT_TRUE(plan.runs[1].scene);
-  EXPECT_EQ(plan.runs[1].scene->start_heading_deg, 45.0);
-  EXPECT_EQ(plan.runs.back().scene->steering.mode, SteeringMode::Realistic);
-  EXPECT_EQ(plan.runs.back().scene->attraction.stiffness_N_per_m, 1.5);
-  EXPECT_EQ(plan.runs.back().scene->repulsion.damping_Ns_per_m, 0.75);
+  const ResolvedRun second = plan.resolve(1), last = plan.resolve(plan.runs.size() - 1);
+  ASSERT_TRUE(second.scene);
+  ASSERT_TRUE(last.scene);
+  EXPECT_EQ(second.scene->start_heading_deg, 45.0);
+  EXPECT_EQ(last.scene->steering.mode, SteeringMode::Realistic);
+  EXPECT_EQ(last.scene->attraction.stiffness_N_per_m, 1.5);
+  EXPECT_EQ(last.scene->repulsion.damping_Ns_per_m, 0.75);
 }
 
 TEST(SweepPlan, SceneFilesCountTowardsTheRunLimitBeforeAnyIsRead) {
@@ -180,17 +182,24 @@ TEST(SweepPlan, IdsAreUniqueStableAndResolvedScenesReload) {
     EXPECT_EQ(a.runs[i].id, b.runs[i].id);
     EXPECT_EQ(a.runs[i].id.substr(0, 5), (i < 10 ? "000" : "00") + std::to_string(i) + "-");
     ids.insert(a.runs[i].id.substr(5));
-    ASSERT_TRUE(a.runs[i].scene) << a.runs[i].error;
+    ASSERT_TRUE(a.runs[i].resolves) << a.runs[i].error;
+    const ResolvedRun r = a.resolve(i);
+    ASSERT_TRUE(r.scene) << r.error;
+    // Resolved again when run, a run is the scene planned: same text, same id.
+    const ResolvedRun again_r = b.resolve(i);
+    EXPECT_EQ(again_r.scene_toml, r.scene_toml);
+    EXPECT_EQ(r.scene->expect.outcome, a.runs[i].expected_outcome);
+    EXPECT_EQ(r.scene->duration_s / r.scene->control_period_s, a.runs[i].control_periods);
     // The written scene reproduces the run: it loads back to the same scene.
-    const Scene again = load_scene_from_string(a.runs[i].scene_toml, "again");
-    Scene expected = *a.runs[i].scene;
+    const Scene again = load_scene_from_string(r.scene_toml, "again");
+    Scene expected = *r.scene;
     expected.source_path = "again";
     EXPECT_EQ(scene_to_toml(again), scene_to_toml(expected));
   }
   EXPECT_EQ(ids.size(), a.runs.size()) << "every run's physics differs, so every hash does";
   // The plain scene is run as it is; swept runs carry 2 random circles more.
-  EXPECT_EQ(a.runs[0].scene->obstacles.size(), 1u);
-  EXPECT_EQ(a.runs[1].scene->obstacles.size(), 3u);
+  EXPECT_EQ(a.resolve(0).scene->obstacles.size(), 1u);
+  EXPECT_EQ(a.resolve(1).scene->obstacles.size(), 3u);
   EXPECT_EQ(a.runs[1].values, (std::vector<std::string>{"1", "0"}));  // random_obstacles.seed, start.heading_deg
 }
 
@@ -200,8 +209,10 @@ TEST(SweepPlan, InvalidSweptValueIsThatRunsErrorInTheLoadersWords) {
   write(d / "sweep.toml", "base = \"short.toml\"\n[axes]\n\"controller.stiffness_N_per_m\" = [1.0, -2.0]\n");
   const BatchPlan plan = plan_batch({}, {(d / "sweep.toml").string()});
   ASSERT_EQ(plan.runs.size(), 2u);
-  EXPECT_TRUE(plan.runs[0].scene);
-  ASSERT_FALSE(plan.runs[1].scene);
+  EXPECT_TRUE(plan.runs[0].resolves);
+  ASSERT_FALSE(plan.runs[1].resolves);
+  EXPECT_FALSE(plan.resolve(1).scene);
+  EXPECT_EQ(plan.resolve(1).error, plan.runs[1].error);
   const std::string& e = plan.runs[1].error;
   EXPECT_NE(e.find("runs/" + plan.runs[1].id + "/scene.toml:"), std::string::npos) << e;
   EXPECT_NE(e.find("controller.stiffness_N_per_m: expected a finite gain >= 0, got -2"), std::string::npos) << e;
@@ -214,9 +225,10 @@ TEST(SweepPlan, SweptRunsCheckTheSweepsExpectNotTheBases) {
   write(d / "own.toml", "base = \"short.toml\"\n[axes]\n\"start.heading_deg\" = [0.0]\n[expect]\noutcome = \"collided\"\n");
   const BatchPlan plan = plan_batch({(d / "short.toml").string()}, {(d / "plain.toml").string(), (d / "own.toml").string()});
   ASSERT_EQ(plan.runs.size(), 3u);
-  EXPECT_EQ(plan.runs[0].scene->expect.outcome, std::optional<std::string>("reached"));  // the scene as written
-  EXPECT_FALSE(plan.runs[1].scene->expect.outcome);                                      // swept: dropped
-  EXPECT_EQ(plan.runs[2].scene->expect.outcome, std::optional<std::string>("collided"));  // the sweep's own
+  EXPECT_EQ(plan.runs[0].expected_outcome, std::optional<std::string>("reached"));  // the scene as written
+  EXPECT_FALSE(plan.runs[1].expected_outcome);                                      // swept: dropped
+  EXPECT_EQ(plan.runs[2].expected_outcome, std::optional<std::string>("collided"));  // the sweep's own
+  EXPECT_EQ(plan.resolve(2).scene->expect.outcome, std::optional<std::string>("collided"));
 }
 
 TEST(SweepPlan, BadSweepFilesAreInputErrors) {

@@ -497,75 +497,110 @@ struct PendingRun {
   bool renamed = false;  // sweep runs get "<label>_<id>" as their name
 };
 
-void resolve_sweep_runs(const Sweep& sweep, std::vector<PendingRun>& out) {
-  std::size_t total = 1;
-  for (const Axis& a : sweep.axes) total *= a.values.size();
+// Run `n` of the sweep's product of axes (mixed-radix, last axis fastest).
+// Deterministic: the random field comes from the run's seed, so resolving a
+// run again gives the same scene, text and error.
+PendingRun resolve_sweep_run(const Sweep& sweep, std::size_t n) {
   std::vector<std::size_t> digit(sweep.axes.size(), 0);
-  for (std::size_t n = 0; n < total; ++n) {
-    // Mixed-radix counter, last axis fastest.
+  {
     std::size_t rest = n;
     for (std::size_t i = sweep.axes.size(); i-- > 0;) {
       digit[i] = rest % sweep.axes[i].values.size();
       rest /= sweep.axes[i].values.size();
     }
-    PendingRun run;
-    run.label = sweep.base_scene.name;
-    run.renamed = true;
-    toml::table table = sweep.base;
-    std::optional<toml::table> field = sweep.random;
-    for (std::size_t i = 0; i < sweep.axes.size(); ++i)
-      run.values.emplace_back(sweep.axes[i].key, format_value(*sweep.axes[i].values.get(digit[i])));
-    try {
-      for (std::size_t i = 0; i < sweep.axes.size(); ++i) {
-        const Axis& axis = sweep.axes[i];
-        const toml::node& value = *axis.values.get(digit[i]);
-        try {
-          if (axis.key.rfind(kRandomPrefix, 0) == 0)
-            set_path(*field, axis.key.substr(std::string(kRandomPrefix).size()), value);
-          else
-            set_path(table, axis.key, value);
-        } catch (const std::invalid_argument& e) {
-          throw InputError(std::string(kPendingSource) + ": " + axis.key + ": " + e.what());
-        }
+  }
+  PendingRun run;
+  run.label = sweep.base_scene.name;
+  run.renamed = true;
+  toml::table table = sweep.base;
+  std::optional<toml::table> field = sweep.random;
+  for (std::size_t i = 0; i < sweep.axes.size(); ++i)
+    run.values.emplace_back(sweep.axes[i].key, format_value(*sweep.axes[i].values.get(digit[i])));
+  try {
+    for (std::size_t i = 0; i < sweep.axes.size(); ++i) {
+      const Axis& axis = sweep.axes[i];
+      const toml::node& value = *axis.values.get(digit[i]);
+      try {
+        if (axis.key.rfind(kRandomPrefix, 0) == 0)
+          set_path(*field, axis.key.substr(std::string(kRandomPrefix).size()), value);
+        else
+          set_path(table, axis.key, value);
+      } catch (const std::invalid_argument& e) {
+        throw InputError(std::string(kPendingSource) + ": " + axis.key + ": " + e.what());
       }
-      if (field) {
-        std::ostringstream pre;
-        pre << table;
-        const Scene without = load_scene_from_string(pre.str(), kPendingSource);
-        const RandomObstacleField f = read_field(kPendingSource, *field, without.start_position_m,
-                                                 without.goal_position_m, without.obstacles.size());
-        std::vector<Obstacle> circles;
-        try {
-          circles = generate_obstacle_field(f, without.start_position_m, without.goal_position_m);
-        } catch (const std::runtime_error& e) {
-          throw InputError(std::string(kPendingSource) + ": " + e.what());
-        }
-        if (!table.contains("obstacles")) table.insert_or_assign("obstacles", toml::array{});
-        toml::array* obstacles = table.get("obstacles")->as_array();
-        if (!obstacles) throw InputError(std::string(kPendingSource) + ": obstacles: expected an array of tables");
-        for (const Obstacle& o : circles)
-          obstacles->push_back(toml::table{{"center_m", toml::array{o.center_m.x(), o.center_m.y()}},
-                                           {"radius_m", o.radius_m}});
+    }
+    if (field) {
+      std::ostringstream pre;
+      pre << table;
+      const Scene without = load_scene_from_string(pre.str(), kPendingSource);
+      const RandomObstacleField f = read_field(kPendingSource, *field, without.start_position_m,
+                                               without.goal_position_m, without.obstacles.size());
+      std::vector<Obstacle> circles;
+      try {
+        circles = generate_obstacle_field(f, without.start_position_m, without.goal_position_m);
+      } catch (const std::runtime_error& e) {
+        throw InputError(std::string(kPendingSource) + ": " + e.what());
       }
+      if (!table.contains("obstacles")) table.insert_or_assign("obstacles", toml::array{});
+      toml::array* obstacles = table.get("obstacles")->as_array();
+      if (!obstacles) throw InputError(std::string(kPendingSource) + ": obstacles: expected an array of tables");
+      for (const Obstacle& o : circles)
+        obstacles->push_back(toml::table{{"center_m", toml::array{o.center_m.x(), o.center_m.y()}},
+                                         {"radius_m", o.radius_m}});
+    }
+    std::ostringstream text;
+    text << table << "\n";
+    run.text = text.str();
+    Scene scene = load_scene_from_string(run.text, kPendingSource);
+    scene.source_path = sweep.base_path;
+    run.scene = scene;
+  } catch (const InputError& e) {
+    if (run.text.empty()) {
       std::ostringstream text;
       text << table << "\n";
       run.text = text.str();
-      Scene scene = load_scene_from_string(run.text, kPendingSource);
-      scene.source_path = sweep.base_path;
-      run.scene = scene;
-    } catch (const InputError& e) {
-      if (run.text.empty()) {
-        std::ostringstream text;
-        text << table << "\n";
-        run.text = text.str();
-      }
-      run.error = e.what();
     }
-    out.push_back(std::move(run));
+    run.error = e.what();
   }
+  return run;
 }
 
+// The run's resolved scene under its id: sweep runs are renamed
+// "<label>_<id>"; a run that failed keeps its text and names the file it is
+// written to.
+ResolvedRun finish_run(PendingRun p, const std::string& id) {
+  ResolvedRun r;
+  if (p.scene) {
+    if (p.renamed) p.scene->name = p.label + "_" + id;
+    r.scene_toml = scene_to_toml(*p.scene);
+    r.scene = std::move(p.scene);
+  } else {
+    r.scene_toml = std::move(p.text);
+    r.error = replace_all(p.error, kPendingSource, "runs/" + id + "/scene.toml");
+  }
+  return r;
+}
+
+
 }  // namespace
+
+struct SweepSource {
+  Sweep sweep;
+};
+
+namespace {
+PendingRun pending_run(const BatchPlan::Recipe& recipe) {
+  if (recipe.sweep) return resolve_sweep_run(recipe.sweep->sweep, recipe.position);
+  PendingRun run;
+  run.scene = *recipe.scene;
+  run.label = recipe.scene->name;
+  return run;
+}
+}  // namespace
+
+ResolvedRun BatchPlan::resolve(std::size_t index) const {
+  return finish_run(pending_run(recipes.at(index)), runs.at(index).id);
+}
 
 void set_scene_key(toml::table& root, const std::string& path, const toml::node& value) {
   set_path(root, path, value);
@@ -599,26 +634,24 @@ BatchPlan plan_batch(const std::vector<std::string>& scene_paths, const std::vec
   if (scene_paths.size() > kMaxBatchRuns)
     throw InputError("batch: " + std::to_string(scene_paths.size()) + " scene files; the limit is " +
                      std::to_string(kMaxBatchRuns) + " runs in one batch");
-  std::vector<PendingRun> pending;
-  std::size_t total_obstacles = 0;  // summed over the batch's runs (every run is resolved in memory)
+  BatchPlan plan;
+  std::size_t total_obstacles = 0;  // summed over the batch's runs
   for (const std::string& path : scene_paths) {
-    PendingRun run;
-    run.scene = load_scene(path);
-    run.label = run.scene->name;
-    total_obstacles += run.scene->obstacles.size();
+    auto scene = std::make_shared<const Scene>(load_scene(path));
+    total_obstacles += scene->obstacles.size();
     if (total_obstacles > kMaxBatchObstacles)
       throw InputError(path + ": the batch's scene files hold more than " + std::to_string(kMaxBatchObstacles) +
                        " obstacles in all; the limit is " + std::to_string(kMaxBatchObstacles) +
                        " obstacles summed over the batch's runs");
-    pending.push_back(std::move(run));
+    plan.recipes.push_back(BatchPlan::Recipe{std::move(scene), nullptr, 0});
   }
-  BatchPlan plan;
   for (const std::string& path : sweep_paths) {
-    const Sweep sweep = read_sweep(path);
+    auto source = std::make_shared<SweepSource>(SweepSource{read_sweep(path)});
+    const Sweep& sweep = source->sweep;
     std::size_t sweep_runs = 1;
     for (const Axis& a : sweep.axes) sweep_runs *= a.values.size();  // <= kMaxBatchRuns (read_sweep)
-    if (pending.size() + sweep_runs > kMaxBatchRuns)
-      throw InputError(path + ": the batch would have " + std::to_string(pending.size() + sweep_runs) +
+    if (plan.recipes.size() + sweep_runs > kMaxBatchRuns)
+      throw InputError(path + ": the batch would have " + std::to_string(plan.recipes.size() + sweep_runs) +
                        " runs with this sweep; the limit is " + std::to_string(kMaxBatchRuns) + " runs");
     // Bounded before any run of the sweep is resolved: at most
     // max_obstacles_per_run (<= kMaxObstacles) each, and sweep_runs <= kMaxBatchRuns.
@@ -631,12 +664,17 @@ BatchPlan plan_batch(const std::vector<std::string>& scene_paths, const std::vec
     for (const Axis& a : sweep.axes)
       if (std::find(plan.axis_columns.begin(), plan.axis_columns.end(), a.key) == plan.axis_columns.end())
         plan.axis_columns.push_back(a.key);
-    resolve_sweep_runs(sweep, pending);
+    std::shared_ptr<const SweepSource> shared = source;
+    for (std::size_t n = 0; n < sweep_runs; ++n) plan.recipes.push_back(BatchPlan::Recipe{nullptr, shared, n});
   }
 
-  const std::size_t width = std::max<std::size_t>(4, std::to_string(pending.empty() ? 0 : pending.size() - 1).size());
-  for (std::size_t i = 0; i < pending.size(); ++i) {
-    PendingRun& p = pending[i];
+  // Each run is resolved once here, for its id, and dropped: only one
+  // resolved scene is held at a time.
+  const std::size_t count = plan.recipes.size();
+  const std::size_t width = std::max<std::size_t>(4, std::to_string(count == 0 ? 0 : count - 1).size());
+  plan.runs.reserve(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    PendingRun p = pending_run(plan.recipes[i]);
     BatchRun run;
     run.index = i;
     run.scene_label = p.label;
@@ -648,14 +686,12 @@ BatchPlan plan_batch(const std::vector<std::string>& scene_paths, const std::vec
       const auto at = std::find(plan.axis_columns.begin(), plan.axis_columns.end(), key) - plan.axis_columns.begin();
       run.values[static_cast<std::size_t>(at)] = value;
     }
-    const std::string written_as = "runs/" + run.id + "/scene.toml";
     if (p.scene) {
-      if (p.renamed) p.scene->name = p.label + "_" + run.id;
-      run.scene = p.scene;
-      run.scene_toml = scene_to_toml(*p.scene);
+      run.resolves = true;
+      run.expected_outcome = p.scene->expect.outcome;
+      run.control_periods = p.scene->duration_s / p.scene->control_period_s;
     } else {
-      run.scene_toml = p.text;
-      run.error = replace_all(p.error, kPendingSource, written_as);
+      run.error = replace_all(p.error, kPendingSource, "runs/" + run.id + "/scene.toml");
     }
     plan.runs.push_back(std::move(run));
   }

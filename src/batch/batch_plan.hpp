@@ -34,6 +34,7 @@
 // run. Leaving defaults out means that a new scene key, at its default, moves
 // no existing id, nor the regression bounds keyed by them.
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -47,16 +48,29 @@ namespace trike::batch {
 // before any run is resolved (scenes/README.md, "Limits").
 inline constexpr std::size_t kMaxBatchRuns = 100'000;
 // Obstacles summed over a batch's runs (base obstacles plus the largest
-// random field, per run), checked before any run is resolved: the plan holds
-// every resolved run in memory, about 275 bytes per obstacle, so this bounds
-// planning to about 1.4 GB (10^5 runs of 10^4 obstacles would be 275 GB).
+// random field, per run), checked before any run is resolved. Planning holds
+// one resolved run at a time (a run's scene is resolved again when it starts),
+// so this bounds the batch's work, not its memory.
 inline constexpr std::size_t kMaxBatchObstacles = 5'000'000;
 
+struct SweepSource;  // a parsed sweep file (batch_plan.cpp)
+
+// A run as planned: its id, labels and what resolving it gave, but not its
+// resolved scene, which BatchPlan::resolve rebuilds (random obstacles
+// included, from the same seed) when the run starts.
 struct BatchRun {
   std::size_t index = 0;
   std::string id;
   std::string scene_label;           // the base scene's name
   std::vector<std::string> values;   // per BatchPlan::axis_columns; "" where this run does not sweep that key
+  bool resolves = false;             // the scene resolved (else `error` says why)
+  std::string error;                 // why the scene did not resolve (names runs/<id>/scene.toml)
+  std::optional<std::string> expected_outcome;  // the resolved scene's expect.outcome
+  double control_periods = 0.0;      // duration_s / control_period_s of the resolved scene
+};
+
+// A run's resolved scene, built on demand.
+struct ResolvedRun {
   std::optional<Scene> scene;        // resolved scene; nullopt when it did not resolve
   std::string scene_toml;            // written as runs/<id>/scene.toml (the resolved scene, or the text that failed)
   std::string error;                 // why the scene did not resolve (names runs/<id>/scene.toml)
@@ -65,6 +79,18 @@ struct BatchRun {
 struct BatchPlan {
   std::vector<std::string> axis_columns;  // union of the sweeps' axis keys, in order of first appearance
   std::vector<BatchRun> runs;             // index order
+
+  // Resolves run `index` exactly as planning did (same scene, text and error).
+  ResolvedRun resolve(std::size_t index) const;
+
+  // Where each run comes from: a scene file's scene, or a sweep and the
+  // run's position in its product of axes.
+  struct Recipe {
+    std::shared_ptr<const Scene> scene;         // a scene file's run
+    std::shared_ptr<const SweepSource> sweep;   // else a sweep's run
+    std::size_t position = 0;                   // in the sweep's product of axes
+  };
+  std::vector<Recipe> recipes;                  // per run, index order
 };
 
 // One run per scene file (in order), then each sweep's runs (in order).

@@ -178,7 +178,7 @@ ResultRow base_row(const BatchRun& run, const std::string& plant) {
   row.scene = run.scene_label;
   row.plant = plant;
   row.values = run.values;
-  if (run.scene) row.expected_outcome = run.scene->expect.outcome;
+  row.expected_outcome = run.expected_outcome;
   return row;
 }
 
@@ -188,17 +188,22 @@ struct PairOutcome {
 };
 
 // One (run, plant) pair: simulate, write its directory, then its marker.
-PairOutcome run_pair(const BatchRun& run, const std::string& plant_name, const std::string& out_dir, Outputs outputs) {
+// The run's scene is resolved here, when the pair starts, and dropped after.
+PairOutcome run_pair(const BatchPlan& plan, const BatchRun& run, const std::string& plant_name, const std::string& out_dir,
+                     Outputs outputs) {
   const auto started = std::chrono::steady_clock::now();
   PairOutcome out{base_row(run, plant_name), std::nullopt};
   ResultRow& row = out.row;
   std::optional<RunResult> result;
-  if (!run.scene) {
+  std::optional<Scene> resolved;
+  if (!run.resolves) {
     row.outcome = "error";
     row.reason = run.error;
   } else {
     try {
-      const Scene& scene = *run.scene;
+      resolved = std::move(plan.resolve(run.index).scene);
+      if (!resolved) throw std::logic_error("run " + run.id + " resolved when planned but not when run");
+      const Scene& scene = *resolved;
       std::unique_ptr<Plant> plant = make_plant(plant_name, scene);
       std::unique_ptr<ObstacleSensor> sensor = make_sensor(scene);
       ThesisController controller = make_controller(scene);
@@ -232,7 +237,7 @@ PairOutcome run_pair(const BatchRun& run, const std::string& plant_name, const s
   try {
     const fs::path dir = run_dir(out_dir, run.id) / plant_name;
     if (result) {
-      write_run_dir(dir.string(), *run.scene, *result, plant_settings_json(plant_name, *run.scene),
+      write_run_dir(dir.string(), *resolved, *result, plant_settings_json(plant_name, *resolved),
                     outputs == Outputs::Full);
     } else {
       fs::create_directories(dir);
@@ -418,15 +423,16 @@ BatchReport run_batch(const BatchPlan& plan, const BatchOptions& options) {
     }
     if (any) {
       fs::create_directories(run_dir(options.out_dir, run.id));
-      write_file_atomically((run_dir(options.out_dir, run.id) / "scene.toml").string(), run.scene_toml);
+      write_file_atomically((run_dir(options.out_dir, run.id) / "scene.toml").string(),
+                           plan.resolve(run.index).scene_toml);
     }
   }
 
   // Longest first; ties keep plan order.
   auto estimated_cost = [&](const std::pair<std::size_t, std::size_t>& pair) {
     const BatchRun& run = plan.runs[pair.first];
-    if (!run.scene) return 0.0;
-    return run.scene->duration_s / run.scene->control_period_s * cost_per_period(options.plants[pair.second]);
+    if (!run.resolves) return 0.0;
+    return run.control_periods * cost_per_period(options.plants[pair.second]);
   };
   std::stable_sort(pending.begin(), pending.end(),
                    [&](const auto& a, const auto& b) { return estimated_cost(a) > estimated_cost(b); });
@@ -440,7 +446,7 @@ BatchReport run_batch(const BatchPlan& plan, const BatchOptions& options) {
   auto worker = [&] {
     for (std::size_t k = next++; k < pending.size(); k = next++) {
       const auto [run_index, plant_index] = pending[k];
-      const PairOutcome done = run_pair(plan.runs[run_index], options.plants[plant_index], options.out_dir, options.outputs);
+      const PairOutcome done = run_pair(plan, plan.runs[run_index], options.plants[plant_index], options.out_dir, options.outputs);
       std::lock_guard<std::mutex> lock(progress_mutex);
       if (done.io_error) io_errors.push_back(*done.io_error);
       ++progress.done;

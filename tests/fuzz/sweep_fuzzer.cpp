@@ -52,7 +52,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (runs <= kMaxPlannedRuns) {
       const trike::batch::BatchPlan plan = trike::batch::plan_batch({}, {sweep.string()});
       for (const auto& run : plan.runs)
-        if (run.scene.has_value() == !run.error.empty()) std::abort();  // a run resolves or says why not
+        if (run.resolves == !run.error.empty()) std::abort();  // a run resolves or says why not
+      // Resolved again when it runs, a run gives what planning saw.
+      for (const auto& run : plan.runs)
+        if (plan.resolve(run.index).scene.has_value() != run.resolves) std::abort();
     }
   } catch (const trike::InputError&) {
   }
