@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -230,6 +231,51 @@ TEST_P(VideoOutput, HasTheExpectedFrameCountAndSize) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Formats, VideoOutput, ::testing::Values("mp4", "gif"));
+
+// BT.601 limited range in double, from the standard's formula (Rec. ITU-R
+// BT.601-7, 8-bit quantisation), independent of the fixed point under test.
+std::array<double, 3> bt601(double r, double g, double b) {
+  return {16.0 + (65.481 * r + 128.553 * g + 24.966 * b) / 255.0,
+          128.0 + (-37.797 * r - 74.203 * g + 112.0 * b) / 255.0,
+          128.0 + (112.0 * r - 93.786 * g - 18.214 * b) / 255.0};
+}
+
+TEST(Yuv420p, MatchesBt601AndFlipsGlRows) {
+  // 4x4 RGBA in GL order (row 0 at the bottom): bottom half one colour, top
+  // half another, so every 2x2 chroma block is uniform.
+  const std::vector<Rgb> colours{{255, 255, 255}, {0, 0, 0},     {255, 0, 0},   {0, 255, 0},
+                                 {0, 0, 255},     {128, 64, 32}, {243, 242, 236}, {17, 200, 99}};
+  for (std::size_t i = 0; i + 1 < colours.size(); ++i) {
+    const Rgb bottom = colours[i], top = colours[i + 1];
+    std::vector<std::uint8_t> rgba;
+    for (int y = 0; y < 4; ++y)
+      for (int x = 0; x < 4; ++x) {
+        const Rgb c = y < 2 ? bottom : top;
+        rgba.insert(rgba.end(), {c.r, c.g, c.b, 255});
+      }
+    std::vector<std::uint8_t> yuv;
+    yuv420p_from_gl_rgba(rgba.data(), 4, 4, yuv);
+    ASSERT_EQ(yuv.size(), 24u);
+    const auto want_top = bt601(top.r, top.g, top.b), want_bottom = bt601(bottom.r, bottom.g, bottom.b);
+    // Coefficients rounded to 1/256: at most 0.5 + 255 * 3 * 0.5 / 256 ~ 1.5
+    // levels off, so within 2 of the exact value.
+    for (int x = 0; x < 4; ++x) {
+      EXPECT_NEAR(yuv[0 * 4 + x], want_top[0], 2.0) << i;  // image row 0 = GL's top row
+      EXPECT_NEAR(yuv[3 * 4 + x], want_bottom[0], 2.0) << i;
+    }
+    for (int x = 0; x < 2; ++x) {
+      EXPECT_NEAR(yuv[16 + x], want_top[1], 2.0) << i;
+      EXPECT_NEAR(yuv[16 + 2 + x], want_bottom[1], 2.0) << i;
+      EXPECT_NEAR(yuv[20 + x], want_top[2], 2.0) << i;
+      EXPECT_NEAR(yuv[20 + 2 + x], want_bottom[2], 2.0) << i;
+    }
+  }
+  // Greys carry no colour at all.
+  std::vector<std::uint8_t> grey(4 * 2 * 2, 97), yuv;
+  yuv420p_from_gl_rgba(grey.data(), 2, 2, yuv);
+  EXPECT_EQ(yuv[4], 128);
+  EXPECT_EQ(yuv[5], 128);
+}
 
 TEST(PngFrames, OneNumberedPngPerFrame) {
   TempDir tmp;

@@ -136,7 +136,7 @@ void RenderTarget::copy_from(const RenderTarget& other) const {
   bind();
 }
 
-void RenderTarget::read(Image& image) {
+void RenderTarget::read_rgba() {
   if (samples_ > 1) {
     gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
     gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
@@ -145,10 +145,15 @@ void RenderTarget::read(Image& image) {
   gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
   gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
   // RGBA matches the buffer's layout, so the driver copies instead of converting.
-  const std::size_t w = static_cast<std::size_t>(width_);
-  scratch_.resize(w * height_ * 4);
+  scratch_.resize(static_cast<std::size_t>(width_) * height_ * 4);
   gl_.ReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, scratch_.data());
+  bind();
+}
+
+void RenderTarget::read(Image& image) {
+  read_rgba();
   // GL's row 0 is the bottom; images and video frames start at the top.
+  const std::size_t w = static_cast<std::size_t>(width_);
   image.width = width_;
   image.height = height_;
   image.rgb.resize(w * height_ * 3);
@@ -157,7 +162,11 @@ void RenderTarget::read(Image& image) {
     std::uint8_t* dst = image.rgb.data() + y * w * 3;
     for (std::size_t x = 0; x < w; ++x, src += 4, dst += 3) dst[0] = src[0], dst[1] = src[1], dst[2] = src[2];
   }
-  bind();
+}
+
+void RenderTarget::read_yuv420p(std::vector<std::uint8_t>& yuv) {
+  read_rgba();
+  yuv420p_from_gl_rgba(scratch_.data(), width_, height_, yuv);
 }
 
 }  // namespace trike::render

@@ -74,6 +74,8 @@ class RenderTarget {
   void copy_from(const RenderTarget& other) const;
   // Resolves the samples and reads the pixels into `image`, top row first.
   void read(Image& image);
+  // The same pixels as a yuv420p video frame (see yuv420p_from_gl_rgba).
+  void read_yuv420p(std::vector<std::uint8_t>& yuv);
   int width() const { return width_; }
   int height() const { return height_; }
   int samples() const { return samples_; }
@@ -84,6 +86,8 @@ class RenderTarget {
   GLuint draw_fbo_ = 0, resolve_fbo_ = 0;
   GLuint draw_color_ = 0, draw_depth_ = 0, resolve_color_ = 0, resolve_depth_ = 0;
   std::vector<std::uint8_t> scratch_;
+  // Resolves and reads GL's RGBA rows, bottom first, into scratch_.
+  void read_rgba();
 };
 
 }  // namespace trike::render

@@ -22,6 +22,13 @@ struct Image {
   }
 };
 
+// A video frame in the layout x264 encodes (yuv420p, BT.601 limited range,
+// the matrix ffmpeg's swscale applies to untagged RGB): the Y plane, then Cb
+// and Cr at half width and height, each chroma sample the rounded mean of a
+// 2x2 block. `rgba` holds GL's readback, row 0 at the bottom; `yuv` gets
+// width * height * 3 / 2 bytes, row 0 at the top. Width and height even.
+void yuv420p_from_gl_rgba(const std::uint8_t* rgba, int width, int height, std::vector<std::uint8_t>& yuv);
+
 // Throws RenderError when the file cannot be written.
 void write_png(const Image& image, const std::filesystem::path& path);
 

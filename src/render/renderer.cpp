@@ -72,6 +72,7 @@ struct Renderer::Impl {
   std::unique_ptr<TopView> top;
   std::unique_ptr<ChaseView> chase;
   Image image;
+  std::vector<std::uint8_t> yuv;
 };
 
 Renderer::Renderer(std::vector<RunTrack> runs, const RenderOptions& options)
@@ -107,6 +108,17 @@ const Image& Renderer::frame(double time_s) {
     impl_->chase->draw(time_s);
   impl_->target->read(impl_->image);
   return impl_->image;
+}
+
+const std::vector<std::uint8_t>& Renderer::frame_yuv420p(double time_s) {
+  impl_->context->make_current();
+  impl_->target->bind();
+  if (impl_->top)
+    impl_->top->draw(time_s, *impl_->target);
+  else
+    impl_->chase->draw(time_s);
+  impl_->target->read_yuv420p(impl_->yuv);
+  return impl_->yuv;
 }
 
 int Renderer::frame_count() const { return static_cast<int>(frames_for(duration_s_, options_.fps)); }
@@ -175,7 +187,10 @@ int render_to(const std::vector<RunTrack>& runs, const fs::path& out, const Rend
   VideoWriter video(out, kind == OutputKind::Mp4 ? VideoFormat::Mp4 : VideoFormat::Gif, options.width,
                     options.height, options.fps);
   for (int k = 0; k < total; ++k) {
-    video.write(renderer.frame(renderer.frame_time(k)));
+    if (kind == OutputKind::Mp4)
+      video.write(renderer.frame_yuv420p(renderer.frame_time(k)));
+    else
+      video.write(renderer.frame(renderer.frame_time(k)).rgb);
     if (progress) progress(k + 1, total);
   }
   video.finish();

@@ -66,6 +66,8 @@ class Renderer {
 
   // The frame at `time_s` of run time; the reference stays valid until the next call.
   const Image& frame(double time_s);
+  // The same frame as yuv420p bytes, what x264 encodes (see yuv420p_from_gl_rgba).
+  const std::vector<std::uint8_t>& frame_yuv420p(double time_s);
   double duration_s() const { return duration_s_; }
   // Frames of a video at options.fps covering [0, duration], both ends included.
   int frame_count() const;

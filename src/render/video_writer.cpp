@@ -35,7 +35,8 @@ std::optional<fs::path> find_ffmpeg() {
 }
 
 VideoWriter::VideoWriter(const fs::path& out, VideoFormat format, int width, int height, double fps)
-    : out_(out), width_(width), height_(height) {
+    : out_(out),
+      frame_bytes_(static_cast<std::size_t>(width) * height * 3 / (format == VideoFormat::Mp4 ? 2 : 1)) {
   const auto ffmpeg = find_ffmpeg();
   if (!ffmpeg)
     throw RenderError("ffmpeg not found on PATH: install Debian's ffmpeg to write " + out.string() +
@@ -48,12 +49,15 @@ VideoWriter::VideoWriter(const fs::path& out, VideoFormat format, int width, int
   std::snprintf(size, sizeof size, "%dx%d", width, height);
   std::snprintf(rate, sizeof rate, "%.6g", fps);
   std::vector<std::string> args{ffmpeg->string(), "-hide_banner", "-loglevel", "error", "-nostdin", "-y",
-                                "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", size, "-framerate", rate, "-i", "pipe:0"};
+                                "-f", "rawvideo", "-pix_fmt", format == VideoFormat::Mp4 ? "yuv420p" : "rgb24", "-s", size, "-framerate", rate, "-i", "pipe:0"};
   if (format == VideoFormat::Mp4) {
     // veryfast: about twice the speed of the default preset for a few percent
-    // more bytes; crf 20 keeps thin lines and text clean.
-    for (const char* a : {"-c:v", "libx264", "-preset", "veryfast", "-tune", "animation", "-crf", "20", "-pix_fmt",
-                          "yuv420p", "-movflags", "+faststart", "-f", "mp4"})
+    // more bytes (superfast costs 15 % less and writes 2.3x the bytes); crf 20
+    // keeps thin lines and text clean. One encoder thread: the renderer fills
+    // the other core, and x264's frame threads cost a fifth more CPU in all
+    // for the same bytes, measured on a 90 s top view on 2 cores.
+    for (const char* a : {"-c:v", "libx264", "-preset", "veryfast", "-tune", "animation", "-crf", "20", "-threads",
+                          "1", "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4"})
       args.emplace_back(a);
   } else {
     // One pass: palettegen sees every frame, paletteuse maps them to it.
@@ -96,7 +100,7 @@ void VideoWriter::writer_loop() {
   sigaddset(&set, SIGPIPE);
   pthread_sigmask(SIG_BLOCK, &set, nullptr);
   while (true) {
-    Image frame;
+    std::vector<std::uint8_t> frame;
     {
       std::unique_lock lock(mutex_);
       cv_.wait(lock, [&] { return !queue_.empty() || closing_; });
@@ -105,8 +109,8 @@ void VideoWriter::writer_loop() {
       queue_.pop_front();
     }
     cv_.notify_all();
-    const std::uint8_t* p = frame.rgb.data();
-    std::size_t left = frame.rgb.size();
+    const std::uint8_t* p = frame.data();
+    std::size_t left = frame.size();
     while (left > 0) {
       const ssize_t n = ::write(pipe_fd_, p, left);
       if (n < 0 && errno == EINTR) continue;
@@ -124,8 +128,8 @@ void VideoWriter::writer_loop() {
   }
 }
 
-void VideoWriter::write(Image frame) {
-  if (frame.width != width_ || frame.height != height_) throw RenderError("video frame of the wrong size");
+void VideoWriter::write(std::vector<std::uint8_t> frame) {
+  if (frame.size() != frame_bytes_) throw RenderError("video frame of the wrong size");
   std::unique_lock lock(mutex_);
   cv_.wait(lock, [&] { return queue_.size() < 2 || !error_.empty(); });
   if (!error_.empty()) throw RenderError(error_ + "\n" + ffmpeg_log());

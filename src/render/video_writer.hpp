@@ -1,7 +1,7 @@
 #pragma once
-// Video files through an `ffmpeg` child process fed raw RGB frames on its
-// standard input: MP4 (libx264, yuv420p) or GIF (palettegen + paletteuse in
-// one filter graph). The file appears only when finish() succeeds.
+// Video files through an `ffmpeg` child process fed raw frames on its
+// standard input: MP4 (libx264) fed yuv420p, so ffmpeg converts nothing, or
+// GIF (palettegen + paletteuse in one filter graph) fed RGB. The file appears only when finish() succeeds.
 
 #include <condition_variable>
 #include <deque>
@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "render/image.hpp"
 
@@ -29,21 +30,22 @@ class VideoWriter {
   VideoWriter(const VideoWriter&) = delete;
   VideoWriter& operator=(const VideoWriter&) = delete;
 
-  // Queues one frame (width x height RGB); a writer thread feeds ffmpeg so
-  // that rendering and encoding overlap. Throws RenderError if ffmpeg died.
-  void write(Image frame);
+  // Queues one frame: yuv420p bytes for Mp4 (width * height * 3 / 2), RGB
+  // bytes for Gif (width * height * 3). A writer thread feeds ffmpeg so that
+  // rendering and encoding overlap. Throws RenderError if ffmpeg died.
+  void write(std::vector<std::uint8_t> frame);
   // Waits for ffmpeg, checks its status, moves the file into place.
   void finish();
 
  private:
   std::filesystem::path out_, partial_, log_;
-  int width_, height_;
+  std::size_t frame_bytes_;
   int pipe_fd_ = -1;
   int pid_ = -1;
   std::thread writer_;
   std::mutex mutex_;
   std::condition_variable cv_;
-  std::deque<Image> queue_;
+  std::deque<std::vector<std::uint8_t>> queue_;
   bool closing_ = false;
   std::string error_;
   bool finished_ = false;
