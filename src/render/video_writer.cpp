@@ -52,12 +52,12 @@ VideoWriter::VideoWriter(const fs::path& out, VideoFormat format, int width, int
                                 "-f", "rawvideo", "-pix_fmt", format == VideoFormat::Mp4 ? "yuv420p" : "rgb24", "-s", size, "-framerate", rate, "-i", "pipe:0"};
   if (format == VideoFormat::Mp4) {
     // veryfast: about twice the speed of the default preset for a few percent
-    // more bytes (superfast costs 15 % less and writes 2.3x the bytes); crf 20
-    // keeps thin lines and text clean. One encoder thread: the renderer fills
-    // the other core, and x264's frame threads cost a fifth more CPU in all
-    // for the same bytes, measured on a 90 s top view on 2 cores.
-    for (const char* a : {"-c:v", "libx264", "-preset", "veryfast", "-tune", "animation", "-crf", "20", "-threads",
-                          "1", "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4"})
+    // more bytes (superfast costs 15 % less CPU and writes 2.3x the bytes);
+    // crf 20 keeps thin lines and text clean. x264 chooses its threads: one
+    // thread saves CPU on the top view but makes the chase view (19 MB of
+    // motion) wait for the encoder, 53 s instead of 37 s on 2 cores.
+    for (const char* a : {"-c:v", "libx264", "-preset", "veryfast", "-tune", "animation", "-crf", "20", "-pix_fmt",
+                          "yuv420p", "-movflags", "+faststart", "-f", "mp4"})
       args.emplace_back(a);
   } else {
     // One pass: palettegen sees every frame, paletteuse maps them to it.
