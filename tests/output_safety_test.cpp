@@ -205,6 +205,19 @@ TEST_F(OutputSafety, RepeatedMergeRepairsAnEmptySceneToml) {
   EXPECT_EQ(read_file(scene), expected);
 }
 
+// A batch killed while writing its first batch.json leaves only that file's
+// temporary (seen once in the kill test on a loaded machine): the directory
+// still counts as empty, so the same batch starts there and the temporary goes.
+TEST_F(OutputSafety, BatchKilledWritingItsFirstManifestStartsAgain) {
+  const fs::path out = dir_ / "first";
+  fs::create_directories(out);
+  const fs::path stale = out / "batch.json.tmp.999999999";  // above any pid_max: no such process
+  std::ofstream(stale) << "{\"runs\": [";
+  ASSERT_EQ(run(batch_args(out, {"--resume"}), dir_), 0) << read_file(dir_ / "stderr.txt");
+  EXPECT_FALSE(fs::exists(stale));
+  EXPECT_TRUE(fs::exists(out / "batch.json"));
+}
+
 TEST_F(OutputSafety, OnlyOurStaleTemporariesUnderOutAreRemoved) {
   ASSERT_EQ(run(batch_args(dir_ / "s0"), dir_), 0);
   const std::vector<std::string> merge = {"batch", "--merge", (dir_ / "s0").string(), "--out", (dir_ / "m").string()};

@@ -148,6 +148,9 @@ void check_out_dir(const std::string& out_dir, const nlohmann::json& manifest) {
   std::error_code ec;
   if (!fs::exists(out_dir, ec)) return;
   if (!fs::is_directory(out_dir, ec)) throw InputError("--out: " + out_dir + " exists and is not a directory");
+  // A batch killed while writing its first batch.json leaves only that
+  // file's temporary: ours, stale, and nothing a resume could use.
+  remove_stale_temporaries(out_dir, kTopFiles);
   // Empty, or holding only the writability probe of a process killed
   // inside check_output_directory.
   bool empty = true;
