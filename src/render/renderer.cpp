@@ -99,24 +99,23 @@ Renderer::Renderer(std::vector<RunTrack> runs, const RenderOptions& options)
 
 Renderer::~Renderer() = default;
 
-const Image& Renderer::frame(double time_s) {
+void Renderer::draw(double time_s) {
   impl_->context->make_current();
   impl_->target->bind();
   if (impl_->top)
     impl_->top->draw(time_s, *impl_->target);
   else
     impl_->chase->draw(time_s);
+}
+
+const Image& Renderer::frame(double time_s) {
+  draw(time_s);
   impl_->target->read(impl_->image);
   return impl_->image;
 }
 
 const std::vector<std::uint8_t>& Renderer::frame_yuv420p(double time_s) {
-  impl_->context->make_current();
-  impl_->target->bind();
-  if (impl_->top)
-    impl_->top->draw(time_s, *impl_->target);
-  else
-    impl_->chase->draw(time_s);
+  draw(time_s);
   impl_->target->read_yuv420p(impl_->yuv);
   return impl_->yuv;
 }

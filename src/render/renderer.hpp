@@ -78,6 +78,7 @@ class Renderer {
   std::string gl_description() const;
 
  private:
+  void draw(double time_s);  // the frame at time_s into the render target
   struct Impl;
   std::vector<RunTrack> runs_;
   RenderOptions options_;

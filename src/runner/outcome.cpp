@@ -20,12 +20,8 @@ BodyFootprint body_footprint(const TricycleParams& robot) {
 
 double footprint_clearance_m(const BodyFootprint& f, const Vec2& position_m, double heading_rad,
                              const Obstacle& obstacle) {
-  // Obstacle centre in the body frame, then the Euclidean distance from that
-  // point to the axis-aligned rectangle (zero inside it).
-  const Vec2 c = body_to_world(heading_rad).transpose() * (obstacle.center_m - position_m);
-  const double dx = std::max({f.rear_x_m - c.x(), 0.0, c.x() - f.front_x_m});
-  const double dy = std::max(std::abs(c.y()) - f.half_width_m, 0.0);
-  return std::hypot(dx, dy) - obstacle.radius_m;
+  return geometry::footprint_clearance_m(f, position_m, heading_rad,
+                                         geometry::Circle{obstacle.center_m, obstacle.radius_m});
 }
 
 std::optional<double> footprint_clearance_m(const BodyFootprint& f, const Vec2& position_m, double heading_rad,

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry/planar_shapes.hpp"
 #include "model/planar_state.hpp"
 #include "model/tricycle_params.hpp"
 #include "scene/scene.hpp"
@@ -35,11 +36,7 @@ inline std::optional<Outcome> outcome_from_string(const std::string& name) {
 // The body footprint: a rectangle in the body frame spanning the track width
 // l (y in [-l/2, l/2]) and from the back of the rear wheels
 // (x = -c - r_w2) to the front of the front wheel (x = b - c + r_w1).
-struct BodyFootprint {
-  double rear_x_m = 0.0;   // most negative body x
-  double front_x_m = 0.0;  // most positive body x
-  double half_width_m = 0.0;
-};
+using BodyFootprint = geometry::Footprint;
 BodyFootprint body_footprint(const TricycleParams& robot);
 
 // Signed distance from the obstacle's surface to the footprint placed at the
