@@ -17,6 +17,8 @@ import os
 import subprocess
 import sys
 
+from readme_block import replace_block
+
 
 def fmt(v, digits=2):
     return "-" if v is None else f"{v:.{digits}f}"
@@ -76,14 +78,7 @@ def main():
     table = "\n".join(lines) + "\n"
 
     if args.readme:
-        with open(args.readme) as f:
-            text = f.read()
-        begin, end = "<!-- comparison:begin -->", "<!-- comparison:end -->"
-        if begin not in text or end not in text:
-            sys.exit(f"{args.readme}: no {begin} ... {end} markers")
-        i, j = text.index(begin) + len(begin), text.index(end)
-        with open(args.readme, "w") as f:
-            f.write(text[:i] + "\n" + table + text[j:])
+        replace_block(args.readme, "comparison", table)
     else:
         sys.stdout.write(table)
 

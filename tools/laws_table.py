@@ -19,6 +19,8 @@ import os
 import subprocess
 import sys
 
+from readme_block import replace_block
+
 FIGURES = ["fig5_1b", "fig5_4b", "fig5_7b", "fig5_10b", "fig5_13"]
 LAWS = ["thesis", "curvature"]
 PLANTS = ["exact", "bullet"]
@@ -85,14 +87,7 @@ def main():
     table = "\n".join(lines) + "\n"
 
     if args.readme:
-        with open(args.readme) as f:
-            text = f.read()
-        begin, end = "<!-- laws:begin -->", "<!-- laws:end -->"
-        if begin not in text or end not in text:
-            sys.exit(f"{args.readme}: no {begin} ... {end} markers")
-        i, j = text.index(begin) + len(begin), text.index(end)
-        with open(args.readme, "w") as f:
-            f.write(text[:i] + "\n" + table + text[j:])
+        replace_block(args.readme, "laws", table)
     else:
         sys.stdout.write(table)
 

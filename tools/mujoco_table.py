@@ -18,6 +18,8 @@ import pathlib
 import subprocess
 import sys
 
+from readme_block import replace_block
+
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 SCENARIOS = [("straight", "straight, 0.5 N m from rest"), ("turn", "turn, δ = 0.2 rad, ideal servo"),
              ("turn_realistic", "turn, δ = 0.2 rad, realistic servo")]
@@ -142,14 +144,6 @@ def chosen_bullet(chosen):
     for k, s in chosen["scenarios"].items():
         out["scenarios"][k] = {"plants": {"exact": s["plants"]["exact"], "bullet": s["plants"]["bullet"]}}
     return out
-
-
-def replace_block(path, name, table):
-    begin, end = f"<!-- {name}:begin -->", f"<!-- {name}:end -->"
-    text = path.read_text()
-    if begin not in text or end not in text:
-        sys.exit(f"mujoco_table: {path} has no {begin} ... {end} block")
-    path.write_text(text[: text.index(begin) + len(begin)] + "\n" + table + "\n" + text[text.index(end):])
 
 
 def main():

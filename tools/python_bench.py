@@ -28,6 +28,8 @@ import sys
 import tempfile
 import time
 
+from readme_block import replace_block
+
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 PY_RUN = """
@@ -127,13 +129,7 @@ def main():
     table = "\n".join(lines)
     print(table)
     if args.write:
-        path = os.path.join(root, "README.md")
-        text = open(path).read()
-        begin, end = "<!-- python:begin -->", "<!-- python:end -->"
-        if begin not in text or end not in text:
-            sys.exit("python_bench: README.md has no python:begin/end markers")
-        text = text[:text.index(begin) + len(begin)] + "\n" + table + "\n" + text[text.index(end):]
-        open(path, "w").write(text)
+        replace_block(os.path.join(root, "README.md"), "python", table)
     return 0
 
 
