@@ -8,5 +8,5 @@ add_library(trike_bullet
 )
 target_include_directories(trike_bullet PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
 target_link_libraries(trike_bullet
-  PUBLIC trike_model trike_geometry trike_controller PkgConfig::BULLET nlohmann_json::nlohmann_json
+  PUBLIC trike_model trike_geometry PkgConfig::BULLET nlohmann_json::nlohmann_json
   PRIVATE trike_warnings)

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "model/numerical_fault.hpp"
-#include "scene/input_error.hpp"
+#include "model/input_error.hpp"
 
 namespace trike {
 namespace {
@@ -14,10 +14,6 @@ namespace {
 double wrap_pi(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 
 const char* wheel_shape_name(WheelShape s) { return s == WheelShape::Sphere ? "sphere" : "cylinder"; }
-
-std::string scene_context(const Scene& scene) {
-  return scene.source_path.empty() ? std::string("scene ") + scene.name : scene.source_path;
-}
 
 // Servo torque limit of the ideal motor per physics step: far above anything
 // the light front wheel needs, so the motor is a position constraint.
@@ -33,9 +29,8 @@ double steering_servo_fast_pole_per_s(const SteeringServoParams& servo, double s
   return (b + std::sqrt(disc)) / (2.0 * J);
 }
 
-nlohmann::json bullet_settings_json(const Scene& scene) {
-  const BulletSettings& s = scene.bullet;
-  const TricycleParams& p = scene.robot;
+nlohmann::json bullet_settings_json(const TricycleParams& p, const SteeringServoParams& servo,
+                                    const BulletSettings& s) {
   nlohmann::json j;
   j["engine"] = "Bullet btMultiBody, double precision";
   j["bullet_version"] = btGetVersion();
@@ -55,43 +50,49 @@ nlohmann::json bullet_settings_json(const Scene& scene) {
   j["max_joint_speed_radps"] = kMaxJointSpeed_radps;
   j["linear_damping"] = 0.0;
   j["angular_damping"] = 0.0;
-  j["steering_mode"] = scene.steering.mode == SteeringMode::Ideal ? "ideal" : "realistic";
-  if (scene.steering.mode == SteeringMode::Ideal) {
+  j["steering_mode"] = servo.mode == SteeringMode::Ideal ? "ideal" : "realistic";
+  if (servo.mode == SteeringMode::Ideal) {
     j["steering_motor"] = {{"kp", 1.0}, {"kd", 1.0}, {"erp", 1.0}, {"max_torque_Nm", kIdealServoMaxTorque_Nm}};
   } else {
-    const double pole = steering_servo_fast_pole_per_s(scene.steering, p.J_w1());
-    j["steering_servo"] = {{"k_s_Nm_per_rad", scene.steering.stiffness_Nm_per_rad},
-                           {"b_s_Nms_per_rad", scene.steering.damping_Nms_per_rad(p.J_w1())},
+    const double pole = steering_servo_fast_pole_per_s(servo, p.J_w1());
+    j["steering_servo"] = {{"k_s_Nm_per_rad", servo.stiffness_Nm_per_rad},
+                           {"b_s_Nms_per_rad", servo.damping_Nms_per_rad(p.J_w1())},
                            {"fast_pole_per_s", pole},
                            {"fast_pole_times_step", pole * s.physics_step_s}};
   }
   return j;
 }
 
-BulletPlant::BulletPlant(const Scene& scene)
-    : params_(scene.robot), servo_(scene.steering), settings_(scene.bullet) {
+BulletPlant::BulletPlant(const BulletPlantSetup& setup)
+    : setup_(setup), params_(setup.robot), servo_(setup.servo), settings_(setup.settings) {
+  const std::string& context = setup.context;
   const auto problems = params_.validate();
-  if (!problems.empty()) throw InputError(scene_context(scene) + ": robot: " + problems.front());
+  if (!problems.empty()) throw InputError(context + ": robot: " + problems.front());
   if (!(settings_.cm_height_m > 0.0))
-    throw InputError(scene_context(scene) + ": bullet.cm_height_m: must be positive");
-  const double periods = scene.control_period_s / settings_.physics_step_s;
+    throw InputError(context + ": bullet.cm_height_m: must be positive");
+  const double periods = setup.control_period_s / settings_.physics_step_s;
   if (!(settings_.physics_step_s > 0.0) || std::abs(periods - std::round(periods)) > 1e-9 * periods ||
       std::round(periods) < 1.0)
-    throw InputError(scene_context(scene) + ": bullet.physics_step_s: " + std::to_string(settings_.physics_step_s) +
-                     " s must divide control_period_s = " + std::to_string(scene.control_period_s) + " s");
+    throw InputError(context + ": bullet.physics_step_s: " + std::to_string(settings_.physics_step_s) +
+                     " s must divide control_period_s = " + std::to_string(setup.control_period_s) + " s");
   if (servo_.mode == SteeringMode::Realistic) {
     const double pole_h = steering_servo_fast_pole_per_s(servo_, params_.J_w1()) * settings_.physics_step_s;
     if (!(pole_h <= 1.0))
-      throw InputError(scene_context(scene) + ": bullet.physics_step_s: the steering servo's fast pole times the " +
+      throw InputError(context + ": bullet.physics_step_s: the steering servo's fast pole times the " +
                        "physics step is " + std::to_string(pole_h) +
                        " (explicit joint torques need <= 1); lower the step or k_s, or use the ideal servo");
   }
 
-  world_ = std::make_unique<BulletWorld>(scene.obstacles, settings_);
-  const double heading_rad = scene.start_heading_deg * std::numbers::pi / 180.0;
-  tricycle_ = std::make_unique<TricycleMultiBody>(*world_, params_, scene.start_position_m, heading_rad);
-  heading_unwrapped_rad_ = heading_rad;
+  build_world();
+}
+
+void BulletPlant::build_world() {
+  world_ = std::make_unique<BulletWorld>(setup_.obstacles, settings_);
+  tricycle_ = std::make_unique<TricycleMultiBody>(*world_, params_, setup_.start_position_m, setup_.start_heading_rad);
+  heading_unwrapped_rad_ = setup_.start_heading_rad;
   start_cm_height_m_ = settings_.cm_height_m;
+  time_s_ = 0.0;
+  previous_steer_cmd_rad_ = 0.0;
 
   if (servo_.mode == SteeringMode::Ideal) {
     steering_motor_ = std::make_unique<btMultiBodyJointMotor>(&tricycle_->body(), tricycle_link::fork, 0.0,
@@ -103,16 +104,22 @@ BulletPlant::BulletPlant(const Scene& scene)
   }
 }
 
-BulletPlant::~BulletPlant() {
+void BulletPlant::release_world() {
   if (steering_motor_) world_->dynamics().removeMultiBodyConstraint(steering_motor_.get());
+  steering_motor_.reset();
+  tricycle_.reset();
+  world_.reset();
+}
+
+BulletPlant::~BulletPlant() { release_world(); }
+
+void BulletPlant::reset() {
+  release_world();
+  build_world();
 }
 
 nlohmann::json BulletPlant::settings_json() const {
-  Scene s;
-  s.robot = params_;
-  s.steering = servo_;
-  s.bullet = settings_;
-  nlohmann::json j = bullet_settings_json(s);
+  nlohmann::json j = bullet_settings_json(params_, servo_, settings_);
   j["total_mass_kg"] = tricycle_->total_mass_kg();
   return j;
 }
@@ -172,7 +179,7 @@ void BulletPlant::check_finite() const {
     throw NumericalFault("bullet: frame CM left the ground plane (height " + std::to_string(p.z()) + " m)" + at);
 }
 
-StepReport BulletPlant::advance(const ControlOutput& control, double dt_s) {
+StepReport BulletPlant::do_advance(const Actuation& actuation, double dt_s, const std::optional<ResolvedCommand>&) {
   const double h = settings_.physics_step_s;
   const int steps = std::max(1, static_cast<int>(std::lround(dt_s / h)));
   const double period_s = steps * h;
@@ -183,27 +190,24 @@ StepReport BulletPlant::advance(const ControlOutput& control, double dt_s) {
 
   std::array<Eigen::Vector3d, 3> force_sum_N{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
                                              Eigen::Vector3d::Zero()};
-  // The ramp runs the short way round to the command (Block A's atan2 jumps
-  // by 2 pi when the command crosses +-pi; the wheel direction does not).
-  const double ramp_from_rad = previous_steer_cmd_rad_;
-  const double ramp_to_rad = ramp_from_rad + wrap_pi(control.actuation.steer_cmd_rad - ramp_from_rad);
+  const IdealSteerRamp ramp = IdealSteerRamp::toward(previous_steer_cmd_rad_, actuation.steer_cmd_rad);
   for (int k = 0; k < steps; ++k) {
-    physics_step(control.actuation, ramp_from_rad + (ramp_to_rad - ramp_from_rad) * (k + 1) / steps);
+    physics_step(actuation, ramp.at_step(k + 1, steps));
     const auto contacts = tricycle_->ground_contacts();
     for (size_t w = 0; w < 3; ++w) force_sum_N[w] += contacts[w].force_N;
   }
 
-  previous_steer_cmd_rad_ = ramp_to_rad;
+  previous_steer_cmd_rad_ = ramp.to_rad;
 
   StepReport report;
-  report.applied_drive_torque_Nm = control.actuation.drive_torque_Nm;
+  report.applied_drive_torque_Nm = actuation.drive_torque_Nm;
   const PlanarState s = state();
   const Eigen::Matrix2d to_body = body_to_world(s.heading_rad).transpose();
   const Eigen::Matrix2d to_front_wheel = body_to_world(s.heading_rad + s.steer_rad).transpose();
   const std::array<double, 3> wheel_mass_kg{params_.front_wheel_mass_kg, params_.rear_wheel_mass_kg,
                                             params_.rear_wheel_mass_kg};
   WheelForces forces;
-  auto& ex = report.extras;
+  ContactOutputs contact;
   for (int w = 0; w < 3; ++w) {
     const size_t i = static_cast<size_t>(w);
     const Eigen::Matrix2d& to_frame = w == 0 ? to_front_wheel : to_body;
@@ -213,24 +217,18 @@ StepReport BulletPlant::advance(const ControlOutput& control, double dt_s) {
     forces.friction_N[i] = G;
     forces.reaction_N[i] = G - wheel_mass_kg[i] * (to_frame * wheel_accel_mps2);
 
-    const std::string n = std::to_string(w + 1);
-    ex["contact_normal" + n + "_N"] = force_avg_N.z();
-    const Vec2 slip = tricycle_->contact_slip_mps(w);
-    ex["slip_long" + n + "_mps"] = slip.x();
-    ex["slip_lat" + n + "_mps"] = slip.y();
-    ex["wheel" + n + "_angle_rad"] = tricycle_->joint_angle_rad(tricycle_link::front_wheel + w);
-    ex["blockb_Gx" + n + "_N"] = control.block_b.forces.friction_N[i].x();
-    ex["blockb_Gy" + n + "_N"] = control.block_b.forces.friction_N[i].y();
+    contact.normal_force_N[i] = force_avg_N.z();
+    contact.slip_mps[i] = tricycle_->contact_slip_mps(w);
+    contact.wheel_angle_rad[i] = tricycle_->joint_angle_rad(tricycle_link::front_wheel + w);
   }
   report.forces = forces;
 
-  const Vec2 accel_real = (s.velocity_mps - v_start) / period_s;
-  ex["accel_real_x_mps2"] = accel_real.x();
-  ex["accel_real_y_mps2"] = accel_real.y();
+  contact.accel_realized_world_mps2 = (s.velocity_mps - v_start) / period_s;
   const Eigen::Matrix3d R = tricycle_->frame_rotation();
-  ex["cm_height_m"] = tricycle_->cm_position_m().z();
-  ex["roll_rad"] = std::atan2(R(2, 1), R(2, 2));
-  ex["pitch_rad"] = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
+  contact.cm_height_m = tricycle_->cm_position_m().z();
+  contact.roll_rad = std::atan2(R(2, 1), R(2, 2));
+  contact.pitch_rad = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
+  report.contact = contact;
   return report;
 }
 

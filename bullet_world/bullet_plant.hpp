@@ -1,7 +1,7 @@
 #pragma once
 // The Bullet plant: the scene's tricycle as a btMultiBody on the ground among
 // the scene's obstacles (bullet_world.hpp, tricycle_multibody.hpp), driven by
-// the controller's actuation.
+// the actuation.
 //
 // Each control period of dt runs dt / physics_step_s physics steps; before
 // each step the drive torque tau_1 is added to the front wheel joint (Bullet
@@ -30,30 +30,32 @@
 //   forces.friction_N (G): the ground's friction force on each wheel from the
 //     contact manifolds, averaged over the period's physics steps; front
 //     wheel in its wheel frame (rotated by delta), rear wheels in the body
-//     frame, as WheelForces. Horizontal part only (the normal force is in the
-//     extras).
+//     frame, as WheelForces. Horizontal part only (the normal force is in
+//     `contact`).
 //   forces.reaction_N (F): the force each wheel exerts on the frame, from
 //     the wheel's planar Newton equation m_wi a_i = G_i - F_i with a_i the
 //     wheel centre's period-averaged acceleration (eqs. 3.49, 3.52 of the
 //     thesis's free-body split), same frames as G.
-//   extras (sorted by name in the trajectory):
-//     accel_real_x_mps2, accel_real_y_mps2    realized CM acceleration over the period, world
-//     blockb_Gx{i}_N, blockb_Gy{i}_N          Block B's G for the same period (controller's prediction)
-//     contact_normal{i}_N                     ground normal force on wheel i, period average
-//     slip_long{i}_mps, slip_lat{i}_mps       contact-point slip at the end of the period
-//     wheel{i}_angle_rad                      wheel spin angle (renderer)
-//     cm_height_m, roll_rad, pitch_rad        3-D pose of the frame
-//   with i = 1 (front), 2 (left rear), 3 (right rear).
+//   contact (ContactOutputs, model/plant.hpp):
+//     accel_realized_world_mps2   realized CM acceleration over the period, world
+//     normal_force_N              ground normal force on each wheel, period average
+//     slip_mps                    contact-point slip (longitudinal, lateral) at the end of the period
+//     wheel_angle_rad             wheel spin angles (renderer)
+//     cm_height_m, roll_rad, pitch_rad   3-D pose of the frame
 
 #include <nlohmann/json.hpp>
 
 #include <memory>
 
+#include <string>
+#include <vector>
+
+#include "bullet_world/bullet_settings.hpp"
 #include "bullet_world/bullet_world.hpp"
 #include "bullet_world/tricycle_multibody.hpp"
-#include "controller/steering_servo.hpp"
-#include "runner/plant.hpp"
-#include "scene/scene.hpp"
+#include "model/obstacle.hpp"
+#include "model/plant.hpp"
+#include "model/steering_servo.hpp"
 
 namespace trike {
 
@@ -61,14 +63,30 @@ namespace trike {
 constexpr double kMaxPlausibleSpeed_mps = 100.0;
 constexpr double kMaxPlausibleCmHeightChange_m = 1.0;
 
+// Everything the Bullet plant is built from.
+struct BulletPlantSetup {
+  TricycleParams robot;
+  SteeringServoParams servo;
+  BulletSettings settings;
+  std::vector<Obstacle> obstacles;
+  Vec2 start_position_m = Vec2::Zero();
+  double start_heading_rad = 0.0;
+  double control_period_s = 0.01;  // physics_step_s must divide it
+  std::string context = "scene";   // names the source in InputError messages (the scene file)
+};
+
 class BulletPlant : public Plant {
  public:
-  explicit BulletPlant(const Scene& scene);
+  // Throws InputError (prefixed with setup.context) for invalid robot
+  // parameters, a physics step that does not divide the control period, or a
+  // realistic servo too stiff for the step.
+  explicit BulletPlant(const BulletPlantSetup& setup);
   ~BulletPlant() override;
 
   std::string name() const override { return "bullet"; }
   PlanarState state() const override;
-  StepReport advance(const ControlOutput& control, double dt_s) override;
+  // A fresh world with the tricycle at rest at the start pose.
+  void reset() override;
 
   // Every setting the plant runs with, for summary.json "settings".
   nlohmann::json settings_json() const;
@@ -87,8 +105,13 @@ class BulletPlant : public Plant {
   void physics_step(const Actuation& actuation) { physics_step(actuation, actuation.steer_cmd_rad); }
 
  private:
+  StepReport do_advance(const Actuation& actuation, double dt_s,
+                        const std::optional<ResolvedCommand>& resolved) override;
+  void build_world();
+  void release_world();
   void check_finite() const;
 
+  BulletPlantSetup setup_;
   TricycleParams params_;
   SteeringServoParams servo_;
   BulletSettings settings_;
@@ -105,6 +128,7 @@ class BulletPlant : public Plant {
 double steering_servo_fast_pole_per_s(const SteeringServoParams& servo, double steer_inertia_kgm2);
 
 // settings_json() without building a world: for reporting a scene's settings.
-nlohmann::json bullet_settings_json(const Scene& scene);
+nlohmann::json bullet_settings_json(const TricycleParams& robot, const SteeringServoParams& servo,
+                                    const BulletSettings& settings);
 
 }  // namespace trike

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "scene/input_error.hpp"
+#include "model/input_error.hpp"
 
 namespace trike {
 

@@ -15,7 +15,8 @@
 #include <memory>
 #include <vector>
 
-#include "scene/scene.hpp"
+#include "bullet_world/bullet_settings.hpp"
+#include "model/obstacle.hpp"
 
 namespace trike {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "scene/input_error.hpp"
+#include "model/input_error.hpp"
 
 namespace trike {
 
@@ -100,24 +100,13 @@ std::vector<SensedPoint> RangeRing::sense(const PlanarState& state) {
   return out;
 }
 
-RangeRingSettings range_ring_settings(const Scene& scene) {
-  RangeRingSettings s;
-  s.rays = scene.sensor.rays;
-  s.range_m = scene.sensor.range_m;
-  s.noise_std_m = scene.sensor.noise_std_m;
-  s.seed = scene.sensor.seed;
-  s.sensor_height_m = scene.bullet.cm_height_m;
-  return s;
+std::unique_ptr<ObstacleSensor> make_raycast_sensor(const std::vector<Obstacle>& obstacles, double default_height_m,
+                                                    const RangeRingSettings& settings) {
+  auto caster = std::make_shared<const CylinderRayCaster>(scene_cylinders(obstacles, default_height_m));
+  return std::make_unique<RangeRing>(std::move(caster), settings);
 }
 
-std::unique_ptr<ObstacleSensor> make_raycast_sensor(const Scene& scene) {
-  auto caster =
-      std::make_shared<const CylinderRayCaster>(scene_cylinders(scene.obstacles, scene.bullet.obstacle_height_m));
-  return std::make_unique<RangeRing>(std::move(caster), range_ring_settings(scene));
-}
-
-nlohmann::json raycast_sensor_settings_json(const Scene& scene) {
-  const RangeRingSettings s = range_ring_settings(scene);
+nlohmann::json raycast_sensor_settings_json(const RangeRingSettings& s) {
   return {{"kind", "raycast"},
           {"caster", "exact ray vs vertical cylinder (checked against Bullet rayTest)"},
           {"rays", s.rays},

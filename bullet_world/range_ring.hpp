@@ -30,8 +30,8 @@
 #include <vector>
 
 #include "bullet_world/bullet_world.hpp"
-#include "runner/obstacle_sensor.hpp"
-#include "scene/scene.hpp"
+#include "model/obstacle.hpp"
+#include "model/obstacle_sensor.hpp"
 
 namespace trike {
 
@@ -111,15 +111,14 @@ class RangeRing : public ObstacleSensor {
   std::vector<std::optional<RayHit>> closest_;  // per obstacle, reused
 };
 
-// The ring's settings from a scene: [sensor] rays, range_m, noise_std_m,
-// seed; the ring sits at the frame CM height (bullet.cm_height_m).
-RangeRingSettings range_ring_settings(const Scene& scene);
-
 // The raycast sensor for any plant: the exact cylinder caster over the
-// scene's obstacles only, posed from PlanarState (the CM position, heading).
-std::unique_ptr<ObstacleSensor> make_raycast_sensor(const Scene& scene);
+// obstacles only (height_m <= 0 takes default_height_m), posed from
+// PlanarState (the CM position, heading). The scene's version is
+// runner/plant_factory.hpp's make_raycast_sensor.
+std::unique_ptr<ObstacleSensor> make_raycast_sensor(const std::vector<Obstacle>& obstacles, double default_height_m,
+                                                    const RangeRingSettings& settings);
 
 // Sensor settings for summary.json "settings".
-nlohmann::json raycast_sensor_settings_json(const Scene& scene);
+nlohmann::json raycast_sensor_settings_json(const RangeRingSettings& settings);
 
 }  // namespace trike

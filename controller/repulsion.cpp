@@ -25,11 +25,4 @@ Vec2 total_repulsive_force(const RepulsionParams& p, const Vec2& robot_position_
   return repulsive_force(p, robot_position_m, robot_velocity_mps, *nearest_point(points));
 }
 
-const SensedPoint* nearest_point(const std::vector<SensedPoint>& points) {
-  const SensedPoint* nearest = nullptr;
-  for (const auto& pt : points)
-    if (!nearest || pt.range_m < nearest->range_m) nearest = &pt;
-  return nearest;
-}
-
 }  // namespace trike

@@ -12,6 +12,7 @@
 
 #include <vector>
 
+#include "model/obstacle_sensor.hpp"
 #include "model/planar_state.hpp"
 
 namespace trike {
@@ -25,19 +26,9 @@ struct RepulsionParams {
   RepulsionMode mode = RepulsionMode::Nearest;
 };
 
-// A point on an obstacle's surface seen by the robot's range sensing.
-struct SensedPoint {
-  Vec2 point_m = Vec2::Zero();  // B(T_b, Q_b), world frame
-  double range_m = 0.0;         // |M - B|
-  int obstacle_index = -1;      // which scene obstacle, -1 if unknown
-};
-
 // Repulsive force on the CM, N, world frame (eq. 4.6 form).
 Vec2 repulsive_force(const RepulsionParams& p, const Vec2& robot_position_m, const Vec2& robot_velocity_mps,
                      const SensedPoint& obstacle_point);
-
-// The sensed point with the smallest range (nullptr when there is none).
-const SensedPoint* nearest_point(const std::vector<SensedPoint>& points);
 
 // Total repulsive force from a set of sensed points: the nearest one only
 // (MULobskb.C) or the sum over all of them.

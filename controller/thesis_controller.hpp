@@ -38,6 +38,7 @@
 #include "controller/impedance.hpp"
 #include "controller/repulsion.hpp"
 #include "model/kinematics.hpp"
+#include "model/plant.hpp"
 #include "model/thesis_dynamics.hpp"
 
 namespace trike {
@@ -75,6 +76,10 @@ struct ControlOutput {
   ThesisInverseDynamicsOutput block_b_feasible;
   bool has_obstacle = false;                     // a sensed point was used
   SensedPoint nearest_obstacle;                  // nearest sensed point (when has_obstacle)
+
+  // What a plant gets beside the actuation (Plant::advance): the resolved
+  // acceleration and Block A outputs the thesis loop integrates.
+  ResolvedCommand resolved() const { return ResolvedCommand{accel_cmd_body_mps2, block_a}; }
 };
 
 // The curvature law's steering command delta_r for the body-frame command a

@@ -18,7 +18,7 @@ pybind11_add_module(trike_python MODULE trike_module.cpp)
 set_target_properties(trike_python PROPERTIES
   OUTPUT_NAME _trike
   LIBRARY_OUTPUT_DIRECTORY ${TRIKE_PYTHON_DIR}/trike)
-target_link_libraries(trike_python PRIVATE trike_runner trike_batch PkgConfig::TOMLPP nlohmann_json::nlohmann_json
+target_link_libraries(trike_python PRIVATE trike_recording trike_runner trike_batch PkgConfig::TOMLPP nlohmann_json::nlohmann_json
                                            trike_warnings)
 
 # The pure-Python part and the type stubs, copied next to the extension.

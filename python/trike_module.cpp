@@ -30,6 +30,7 @@
 #include "model/kinematics.hpp"
 #include "model/numerical_fault.hpp"
 #include "model/thesis_dynamics.hpp"
+#include "recording/run_dir.hpp"
 #include "recording/scene_toml.hpp"
 #include "recording/summary_json.hpp"
 #include "recording/trajectory_table.hpp"
@@ -304,7 +305,8 @@ struct PyPlant {
     StepReport report;
     {
       py::gil_scoped_release release;
-      report = plant->advance(control, dt);
+      report = control.open_loop ? plant->advance(control.actuation, dt)
+                                 : plant->advance(control.actuation, dt, control.resolved());
     }
     t_s += dt;
     ++steps;
@@ -557,10 +559,27 @@ PYBIND11_MODULE(_trike, m) {
       .def_readonly("has_obstacle", &ControlOutput::has_obstacle)
       .def_readonly("nearest_obstacle", &ControlOutput::nearest_obstacle);
 
+  py::class_<ContactOutputs>(m, "ContactOutputs", "Wheel-ground contact of a plant that simulates it (Bullet).")
+      .def_readonly("normal_force_N", &ContactOutputs::normal_force_N, "ground normal force per wheel, period average")
+      .def_readonly("slip_mps", &ContactOutputs::slip_mps, "contact slip per wheel (longitudinal, lateral), m/s")
+      .def_readonly("wheel_angle_rad", &ContactOutputs::wheel_angle_rad, "wheel spin angles")
+      .def_readonly("accel_realized_world_mps2", &ContactOutputs::accel_realized_world_mps2,
+                    "CM acceleration realised over the period, world frame")
+      .def_readonly("cm_height_m", &ContactOutputs::cm_height_m)
+      .def_readonly("roll_rad", &ContactOutputs::roll_rad)
+      .def_readonly("pitch_rad", &ContactOutputs::pitch_rad);
+
+  py::class_<EnergyAudit>(m, "EnergyAudit", "The energy audit of a plant that integrates one (exact).")
+      .def_readonly("kinetic_energy_J", &EnergyAudit::kinetic_energy_J)
+      .def_readonly("steer_torque_Nm", &EnergyAudit::steer_torque_Nm, "tau_s at the end of the period")
+      .def_readonly("drive_work_J", &EnergyAudit::drive_work_J, "integral of tau_1 omega_1 since the start")
+      .def_readonly("steer_work_J", &EnergyAudit::steer_work_J, "integral of tau_s delta-dot since the start");
+
   py::class_<StepReport>(m, "StepReport", "What happened during one control period.")
       .def_readonly("applied_drive_torque_Nm", &StepReport::applied_drive_torque_Nm, "tau_1 the plant applied")
       .def_readonly("forces", &StepReport::forces, "the plant's own F, G, when it models them (else None)")
-      .def_readonly("extras", &StepReport::extras, "plant-specific values (Bullet's contact forces, slip), by name");
+      .def_readonly("contact", &StepReport::contact, "contact forces and slip, when the plant simulates contact")
+      .def_readonly("energy", &StepReport::energy, "the energy audit, when the plant integrates one");
 
   // Scenes.
   py::class_<PyScene>(m, "Scene", "A scene: everything one run needs (keys in scenes/README.md).")

@@ -9,7 +9,10 @@
 #include <cmath>
 
 #include "bullet_world/bullet_plant.hpp"
+#include "runner/plant_registry.hpp"
+#include "scene/scene.hpp"
 #include "model/thesis_dynamics.hpp"
+#include "controller_drive.hpp"
 
 namespace trike {
 namespace {
@@ -26,14 +29,14 @@ TEST(BulletBlockB, DriveTorqueRealizesTheCommandedAccelerationOverASlowTurn) {
   Scene scene;
   scene.start_position_m = Vec2(0.0, 0.0);
   scene.steering.mode = SteeringMode::Ideal;
-  BulletPlant plant(scene);
+  BulletPlant plant(bullet_plant_setup(scene));
   const TricycleParams& p = scene.robot;
   const double delta = 0.1, v_x_dot = 0.1, dt = 0.01;
   const double b = p.wheelbase_m, c = p.rear_axle_to_cm_m;
 
   ControlOutput steer_only;
   steer_only.actuation.steer_cmd_rad = delta;
-  for (int k = 0; k < 20; ++k) plant.advance(steer_only, dt);  // turn the wheel at rest
+  for (int k = 0; k < 20; ++k) advance_with(plant, steer_only, dt);  // turn the wheel at rest
 
   double max_accel_error = 0.0, sum_sq_error = 0.0, sum_sq_cmd = 0.0;
   double max_G_error_front = 0.0, max_Gx_error_rear = 0.0, max_Gy_sum_error_rear = 0.0, max_G = 0.0;
@@ -49,9 +52,9 @@ TEST(BulletBlockB, DriveTorqueRealizesTheCommandedAccelerationOverASlowTurn) {
     ASSERT_TRUE(out.block_b.solved);
     out.actuation.drive_torque_Nm = out.block_b.drive_torque_Nm;
     const Vec2 a_cmd_world = body_to_world(s.heading_rad) * a_body;
-    const StepReport r = plant.advance(out, dt);
+    const StepReport r = advance_with(plant, out, dt);
 
-    const Vec2 a_real(r.extras.at("accel_real_x_mps2"), r.extras.at("accel_real_y_mps2"));
+    const Vec2 a_real = r.contact->accel_realized_world_mps2;
     const double e = (a_real - a_cmd_world).norm();
     max_accel_error = std::max(max_accel_error, e);
     sum_sq_error += e * e;

@@ -10,6 +10,9 @@
 #include <random>
 
 #include "bullet_world/bullet_plant.hpp"
+#include "runner/plant_factory.hpp"
+#include "runner/plant_registry.hpp"
+#include "scene/scene.hpp"
 #include "bullet_world/range_ring.hpp"
 #include "scene/input_error.hpp"
 
@@ -145,7 +148,7 @@ TEST(RangeRing, RejectsBadSettings) {
 TEST(BulletRayCaster, SeesThroughTheRobotAndIgnoresTheGround) {
   Scene scene = two_obstacle_scene();
   scene.steering.mode = SteeringMode::Ideal;
-  BulletPlant plant(scene);
+  BulletPlant plant(bullet_plant_setup(scene));
   BulletRayCaster caster(plant.world());
   // From the CM forward along +x: the ray runs through the frame's box
   // collider and past the front wheel before it reaches obstacle 0.
@@ -185,7 +188,7 @@ TEST(BulletRayCaster, ExactCasterAgreesWithBulletOverRandomRays) {
   scene.steering.mode = SteeringMode::Ideal;
   scene.obstacles = {Obstacle{Vec2(2.0, 1.0), 0.8, 0.5}, Obstacle{Vec2(-1.5, 2.5), 0.5, 0.7},
                      Obstacle{Vec2(0.5, -2.0), 1.2, 0.4}, Obstacle{Vec2(-2.5, -1.0), 0.3, 0.5}};
-  BulletPlant plant(scene);
+  BulletPlant plant(bullet_plant_setup(scene));
   BulletRayCaster bullet(plant.world());
   CylinderRayCaster exact(scene_cylinders(scene.obstacles, scene.bullet.obstacle_height_m));
   std::mt19937 rng(7);

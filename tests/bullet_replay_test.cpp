@@ -12,8 +12,11 @@
 #include <numbers>
 
 #include "bullet_world/bullet_plant.hpp"
+#include "runner/plant_registry.hpp"
+#include "scene/scene.hpp"
 #include "runner/runner.hpp"
 #include "scene/scene_loader.hpp"
+#include "controller_drive.hpp"
 
 namespace trike {
 namespace {
@@ -27,7 +30,7 @@ TEST(BulletReplay, Fig5_1aExactCommandsOnBulletStayCloseForTenSeconds) {
   const RunResult reference = run_closed_loop(scene, *exact, *sensor, controller);
   ASSERT_GE(reference.rows.size(), 1000u);  // 10 s at 10 ms (it does not reach the goal that soon)
 
-  BulletPlant bullet(scene);
+  BulletPlant bullet(bullet_plant_setup(scene));
   double max_position_m = 0.0, max_heading_rad = 0.0, max_speed_mps = 0.0;
   for (size_t k = 0; k + 1 < reference.rows.size(); ++k) {
     const PlanarState b = bullet.state();
@@ -38,7 +41,7 @@ TEST(BulletReplay, Fig5_1aExactCommandsOnBulletStayCloseForTenSeconds) {
     ControlOutput replay;
     replay.actuation = reference.rows[k].command;
     replay.actuation.drive_torque_Nm = reference.rows[k].drive_torque_Nm;
-    bullet.advance(replay, scene.control_period_s);
+    advance_with(bullet, replay, scene.control_period_s);
   }
   const double travelled_m = (reference.rows.back().state.position_m - reference.rows.front().state.position_m).norm();
   ASSERT_GT(travelled_m, 5.0);  // the robot has really moved

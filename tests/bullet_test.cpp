@@ -7,8 +7,11 @@
 #include <cmath>
 
 #include "bullet_world/bullet_plant.hpp"
+#include "runner/plant_registry.hpp"
+#include "scene/scene.hpp"
 #include "model/numerical_fault.hpp"
 #include "scene/input_error.hpp"
+#include "controller_drive.hpp"
 
 namespace trike {
 namespace {
@@ -34,13 +37,13 @@ ControlOutput actuation(double drive_torque_Nm, double steer_cmd_rad) {
 StepReport run(BulletPlant& plant, const ControlOutput& c, double duration_s) {
   StepReport last;
   const int periods = static_cast<int>(std::lround(duration_s / 0.01));
-  for (int k = 0; k < periods; ++k) last = plant.advance(c, 0.01);
+  for (int k = 0; k < periods; ++k) last = advance_with(plant, c, 0.01);
   return last;
 }
 
 TEST(BulletPlant, StaticNormalForcesBalanceTheWeightAsTheLeverRuleSays) {
   const Scene scene = open_ground_scene(SteeringMode::Ideal);
-  BulletPlant plant(scene);
+  BulletPlant plant(bullet_plant_setup(scene));
   const StepReport r = run(plant, actuation(0.0, 0.0), 1.0);
   const TricycleParams& p = scene.robot;
   const double g = kGravity_mps2;
@@ -51,9 +54,9 @@ TEST(BulletPlant, StaticNormalForcesBalanceTheWeightAsTheLeverRuleSays) {
   // At rest the solver's warm-started impulses converge to the static
   // solution; 1e-4 relative leaves room for the residual settling motion
   // (contact compliance) after 1 s.
-  EXPECT_NEAR(r.extras.at("contact_normal1_N"), N1, 1e-4 * N1);
-  EXPECT_NEAR(r.extras.at("contact_normal2_N"), N_rear, 1e-4 * N_rear);
-  EXPECT_NEAR(r.extras.at("contact_normal3_N"), N_rear, 1e-4 * N_rear);
+  EXPECT_NEAR(r.contact->normal_force_N[0], N1, 1e-4 * N1);
+  EXPECT_NEAR(r.contact->normal_force_N[1], N_rear, 1e-4 * N_rear);
+  EXPECT_NEAR(r.contact->normal_force_N[2], N_rear, 1e-4 * N_rear);
   // Nothing pushes it sideways or forward: friction (N) near zero.
   for (int w = 0; w < 3; ++w) EXPECT_LT(r.forces->friction_N[static_cast<size_t>(w)].norm(), 1e-3);
   EXPECT_LT(plant.state().velocity_mps.norm(), 1e-5);
@@ -69,7 +72,7 @@ TEST(BulletPlant, StaticNormalForcesBalanceTheWeightAsTheLeverRuleSays) {
 // v(t) = tau_1 t / (r_1 M_eff).
 TEST(BulletPlant, StraightRunSpeedMatchesTheEffectiveMass) {
   const Scene scene = open_ground_scene(SteeringMode::Ideal);
-  BulletPlant plant(scene);
+  BulletPlant plant(bullet_plant_setup(scene));
   const TricycleParams& p = scene.robot;
   const double tau_Nm = 0.5, t_s = 5.0;
   const StepReport r = run(plant, actuation(tau_Nm, 0.0), t_s);
@@ -94,7 +97,7 @@ TEST(BulletPlant, StraightRunSpeedMatchesTheEffectiveMass) {
   EXPECT_NEAR(r.forces->friction_N[0].x(), Gx1, 0.02 * Gx1);
   const double Gx_rear = -p.I_w2() * a / (r2 * r2);
   EXPECT_NEAR(r.forces->friction_N[1].x(), Gx_rear, 0.05 * std::abs(Gx_rear) + 1e-3);
-  EXPECT_NEAR(r.extras.at("accel_real_x_mps2"), a, 0.02 * a);
+  EXPECT_NEAR(r.contact->accel_realized_world_mps2.x(), a, 0.02 * a);
 }
 
 // Steady turn at constant delta: with rolling without slip the rear axle's
@@ -105,7 +108,7 @@ class BulletWheelShape : public ::testing::TestWithParam<WheelShape> {};
 TEST_P(BulletWheelShape, SteadyTurnRadiusAboutTheRearAxle) {
   Scene scene = open_ground_scene(SteeringMode::Ideal);
   scene.bullet.wheel_shape = GetParam();
-  BulletPlant plant(scene);
+  BulletPlant plant(bullet_plant_setup(scene));
   const TricycleParams& p = scene.robot;
   const double delta = 0.2;
   run(plant, actuation(0.0, delta), 0.2);     // steer first, at rest
@@ -120,7 +123,7 @@ TEST_P(BulletWheelShape, SteadyTurnRadiusAboutTheRearAxle) {
   const double expected = p.wheelbase_m / std::tan(delta);
   EXPECT_NEAR(radius, expected, 0.01 * expected);  // the 1%
   EXPECT_NEAR(v_axle.dot(y_body), 0.0, 1e-3);       // the axle does not slide sideways
-  for (int w = 1; w <= 3; ++w) EXPECT_LT(std::abs(r.extras.at("slip_lat" + std::to_string(w) + "_mps")), 1e-3);
+  for (const Vec2& slip : r.contact->slip_mps) EXPECT_LT(std::abs(slip.y()), 1e-3);
   EXPECT_NEAR(s.steer_rad, delta, 1e-6);  // the implicit motor holds delta
 }
 INSTANTIATE_TEST_SUITE_P(SphereAndCylinder, BulletWheelShape,
@@ -128,7 +131,7 @@ INSTANTIATE_TEST_SUITE_P(SphereAndCylinder, BulletWheelShape,
 
 TEST(BulletPlant, RealisticServoSettlesOnTheCommand) {
   Scene scene = open_ground_scene(SteeringMode::Realistic);
-  BulletPlant plant(scene);
+  BulletPlant plant(bullet_plant_setup(scene));
   run(plant, actuation(0.2, 0.1), 2.0);
   // Closed loop J delta-ddot = k_s (delta_r - delta) - b_s delta-dot with
   // damping ratio 2.5: slow pole ~ 6.6 1/s, so after 2 s the error is
@@ -141,12 +144,12 @@ TEST(BulletPlant, RealisticServoSettlesOnTheCommand) {
 // is a small turn of the wheel, not a 2 pi swing.
 TEST(BulletPlant, SteeringCommandAcrossPiTurnsTheShortWay) {
   for (SteeringMode mode : {SteeringMode::Ideal, SteeringMode::Realistic}) {
-    BulletPlant plant(open_ground_scene(mode));
+    BulletPlant plant(bullet_plant_setup(open_ground_scene(mode)));
     run(plant, actuation(0.0, -3.1), 3.0);  // wheel turned round, at rest
     ASSERT_NEAR(plant.state().steer_rad, -3.1, 1e-3);
     double max_rate_radps = 0.0;
     for (int k = 0; k < 300; ++k) {
-      plant.advance(actuation(0.0, 3.1), 0.01);
+      advance_with(plant, actuation(0.0, 3.1), 0.01);
       max_rate_radps = std::max(max_rate_radps, std::abs(plant.state().steer_rate_radps));
     }
     // 2 pi - 6.2 = 0.083 rad the short way; the long way would be 6.2 rad.
@@ -160,14 +163,14 @@ TEST(BulletPlant, SteeringCommandAcrossPiTurnsTheShortWay) {
 TEST(BulletPlant, RejectsAnUnstableServoStep) {
   Scene scene = open_ground_scene(SteeringMode::Realistic);
   scene.steering.stiffness_Nm_per_rad = 1e4;  // fast pole ~ 1.5e4 1/s
-  EXPECT_THROW(BulletPlant plant(scene), InputError);
+  EXPECT_THROW(BulletPlant plant(bullet_plant_setup(scene)), InputError);
 }
 
 TEST(BulletPlant, NonFiniteInputEndsInANumericalFault) {
-  BulletPlant plant(open_ground_scene(SteeringMode::Ideal));
+  BulletPlant plant(bullet_plant_setup(open_ground_scene(SteeringMode::Ideal)));
   run(plant, actuation(0.1, 0.0), 0.1);
   try {
-    plant.advance(actuation(std::nan(""), 0.0), 0.01);
+    advance_with(plant, actuation(std::nan(""), 0.0), 0.01);
     FAIL() << "a NaN drive torque went unnoticed";
   } catch (const NumericalFault& e) {
     EXPECT_NE(std::string(e.what()).find("non-finite"), std::string::npos) << e.what();
@@ -176,7 +179,7 @@ TEST(BulletPlant, NonFiniteInputEndsInANumericalFault) {
 
 TEST(BulletPlant, SettingsAreReported) {
   const Scene scene = open_ground_scene(SteeringMode::Ideal);
-  BulletPlant plant(scene);
+  BulletPlant plant(bullet_plant_setup(scene));
   const nlohmann::json j = plant.settings_json();
   EXPECT_EQ(j.at("physics_step_s").get<double>(), scene.bullet.physics_step_s);
   EXPECT_EQ(j.at("solver_iterations").get<int>(), scene.bullet.solver_iterations);

@@ -3,6 +3,7 @@
 // as the control period shrinks, and numerical faults.
 
 #include "model/exact_plant.hpp"
+#include "controller_drive.hpp"
 
 #include "controller/thesis_controller.hpp"
 
@@ -84,7 +85,7 @@ RunStats run_open_loop(SteeringMode mode, const ReferenceDynamicsOptions& dyn, d
   const int steps = static_cast<int>(std::lround(duration_s / dt));
   for (int k = 0; k < steps; ++k) {
     const double t = k * dt;
-    plant.advance(command(drive_torque_at(t), steer_cmd_at(t)), dt);
+    advance_with(plant, command(drive_torque_at(t), steer_cmd_at(t)), dt);
     const PlanarState s = plant.state();
     const double T = plant.kinetic_energy_J();
     st.max_kinetic_J = std::max(st.max_kinetic_J, T);
@@ -175,7 +176,7 @@ TEST(ExactPlant, ConstantSteerConstantTorqueFromRestIsACircleWithUniformAccelera
     const double R = b / std::tan(delta);  // rear-axle radius, signed (left positive)
     const double dt = 0.01;
     for (int k = 1; k <= 500; ++k) {
-      plant.advance(command(tau1, delta), dt);
+      advance_with(plant, command(tau1, delta), dt);
       const double t = k * dt;
       const PlanarState s = plant.state();
       const double u = tau1 * t / (r1 * M_eff);
@@ -210,7 +211,7 @@ TEST(ExactPlant, IdealSteeringConvergesAsTheControlPeriodShrinks) {
     const int steps = static_cast<int>(std::lround(8.0 / dt));
     for (int k = 0; k < steps; ++k) {
       const double t = (k + 1) * dt;  // the command reached at the end of the period
-      plant.advance(command(0.5, 0.7 * std::sin(0.8 * t)), dt);
+      advance_with(plant, command(0.5, 0.7 * std::sin(0.8 * t)), dt);
     }
     const PlanarState s = plant.state();
     return Eigen::Vector3d(s.position_m.x(), s.position_m.y(), s.heading_rad);
@@ -238,15 +239,15 @@ TEST(ExactPlant, ReportsForcesTorqueAndStateFromTheConstraints) {
   ExactPlant plant(p, servo(SteeringMode::Realistic), ExactPlantOptions{}, Vec2(3.0, 4.0), 1.0);
   EXPECT_EQ(plant.name(), "exact");
   StepReport r;
-  for (int k = 0; k < 200; ++k) r = plant.advance(command(0.5, 0.4), 0.01);
+  for (int k = 0; k < 200; ++k) r = advance_with(plant, command(0.5, 0.4), 0.01);
   EXPECT_DOUBLE_EQ(r.applied_drive_torque_Nm, 0.5);
   ASSERT_TRUE(r.forces.has_value());
   // Front wheel spin equation (3.51) closes with the reported force and the
   // end-of-period state: I_w1 omega-dot_1 = tau_1 - G_x1 r_w1.
   const ReferenceDynamicsResult end =
-      reference_forward_dynamics(p, ReferenceDynamicsOptions{}, plant.dynamic_state(), 0.5, r.extras.at("steer_torque_Nm"));
+      reference_forward_dynamics(p, ReferenceDynamicsOptions{}, plant.dynamic_state(), 0.5, r.energy->steer_torque_Nm);
   EXPECT_NEAR(r.forces->friction_N[0].x(), end.forces.friction_N[0].x(), 1e-12);
-  EXPECT_TRUE(Near(r.extras.at("kinetic_energy_J"), plant.kinetic_energy_J(), 1e-15));
+  EXPECT_TRUE(Near(r.energy->kinetic_energy_J, plant.kinetic_energy_J(), 1e-15));
   const PlanarState s = plant.state();
   EXPECT_GT(s.steer_rad, 0.3);  // the servo settled near its 0.4 rad command
   EXPECT_NEAR(s.yaw_rate_radps, s.wheel_rate_radps[0] * p.front_wheel_radius_m * std::sin(s.steer_rad) / p.wheelbase_m,
@@ -257,7 +258,7 @@ TEST(ExactPlant, NonFiniteInputIsANumericalFault) {
   const TricycleParams p;
   ExactPlant plant(p, servo(SteeringMode::Realistic), ExactPlantOptions{}, Vec2(0.0, 0.0), 0.0);
   try {
-    plant.advance(command(std::nan(""), 0.0), 0.01);
+    advance_with(plant, command(std::nan(""), 0.0), 0.01);
     FAIL() << "expected NumericalFault";
   } catch (const NumericalFault& e) {
     EXPECT_NE(std::string(e.what()).find("non-finite actuation"), std::string::npos) << e.what();
@@ -270,7 +271,7 @@ TEST(ExactPlant, NonFiniteInputIsANumericalFault) {
   ExactPlant unstable(p, stiff, ExactPlantOptions{}, Vec2(0.0, 0.0), 0.0);
   EXPECT_THROW(
       {
-        for (int k = 0; k < 10000; ++k) unstable.advance(command(0.1, 0.5), 0.01);
+        for (int k = 0; k < 10000; ++k) advance_with(unstable, command(0.1, 0.5), 0.01);
       },
       NumericalFault);
 }
@@ -283,7 +284,7 @@ TEST(ExactPlant, SteersTheShortWayRound) {
   const TricycleParams p;
   for (SteeringMode mode : {SteeringMode::Ideal, SteeringMode::Realistic}) {
     ExactPlant plant(p, servo(mode), ExactPlantOptions{}, Vec2(0.0, 0.0), 0.0);
-    plant.advance(command(0.0, 2.0 * std::numbers::pi - 0.1), 0.01);
+    advance_with(plant, command(0.0, 2.0 * std::numbers::pi - 0.1), 0.01);
     const double steer = plant.state().steer_rad;
     EXPECT_LT(steer, 0.0);
     EXPECT_GE(steer, -0.1 - 1e-12);  // ideal reaches -0.1 exactly; the servo moves part of the way
@@ -323,7 +324,7 @@ TEST(ExactPlant, ClosedLoopFreeMotionRealisesTheImpedance) {
       const PlanarState s = plant.state();
       max_speed = std::max(max_speed, s.velocity_mps.norm());
       if ((s.position_m - cp.goal_m).norm() < 0.1) reach_s = k * cp.control_period_s;
-      plant.advance(controller.update(s, {}), cp.control_period_s);
+      advance_with(plant, controller.update(s, {}), cp.control_period_s);
     }
     RecordProperty(mode == SteeringMode::Ideal ? "reach_ideal_s" : "reach_realistic_s", sci(reach_s));
     ASSERT_GT(reach_s, 0.0) << "never reached the goal";
@@ -404,7 +405,7 @@ TEST(CurvatureLaw, ConstantLateralCommandAtConstantSpeedGivesThePredictedCircle)
     const double R_P = v_x * v_x / a_y;  // signed, left positive
     const Vec2 centre(-c, R_P);
     for (int k = 1; k <= 1000; ++k) {
-      plant.advance(command(0.0, delta), 0.01);
+      advance_with(plant, command(0.0, delta), 0.01);
       const PlanarState s = plant.state();
       // RK4 at 1 ms over 10 s of a circle of radius >= 0.4 m: errors ~1e-12 m.
       EXPECT_NEAR((s.position_m - centre).norm(), std::hypot(R_P, c), 1e-9) << "v_x " << v_x << " k " << k;
@@ -430,7 +431,7 @@ TEST(CurvatureLaw, FromRestFacingAwayFromTheGoalTurnsRoundAndReachesWithoutRever
     const PlanarState s = plant.state();
     min_u = std::min(min_u, s.wheel_rate_radps[0] * p.front_wheel_radius_m);
     if ((s.position_m - cp.goal_m).norm() < 0.1) reach_s = k * cp.control_period_s;
-    plant.advance(controller.update(s, {}), cp.control_period_s);
+    advance_with(plant, controller.update(s, {}), cp.control_period_s);
   }
   RecordProperty("reach_s", sci(reach_s));
   EXPECT_GT(reach_s, 0.0) << "never reached the goal";

@@ -11,6 +11,8 @@
 #include <string>
 
 #include "bullet_world/bullet_plant.hpp"
+#include "runner/plant_registry.hpp"
+#include "scene/scene.hpp"
 #include "export/mjcf_export.hpp"
 #include "export/tricycle_bodies.hpp"
 #include "export/urdf_export.hpp"
@@ -53,7 +55,7 @@ TEST(ExportBodies, ConstantsAreBulletsOwn) {
 TEST(ExportBodies, EqualTheBulletMultibodyOfTheSameScene) {
   const Scene scene = odd_robot_scene();
   const TricycleBodies t = tricycle_bodies(scene);
-  BulletPlant plant(scene);
+  BulletPlant plant(bullet_plant_setup(scene));
   const TricycleMultiBody& tri = plant.tricycle();
   const btMultiBody& mb = tri.body();
   EXPECT_EQ(mb.getBaseMass(), t.frame.mass_kg);

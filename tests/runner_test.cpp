@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "model/numerical_fault.hpp"
+#include "recording/run_dir.hpp"
 #include "recording/trajectory_csv.hpp"
 #include "runner/exact_sensor.hpp"
 #include "runner/runner.hpp"
@@ -165,18 +166,22 @@ class PrescribedPlant : public Plant {
   PrescribedPlant(Path path, double dt) : path_(std::move(path)), dt_(dt) {}
   std::string name() const override { return "prescribed"; }
   PlanarState state() const override { return path_(static_cast<double>(steps_) * dt_); }
-  StepReport advance(const ControlOutput& control, double dt_s) override {
+  void reset() override { steps_ = 0; }
+  std::optional<int> fault_at_step_;
+
+ private:
+  StepReport do_advance(const Actuation& actuation, double dt_s, const std::optional<ResolvedCommand>&) override {
     EXPECT_EQ(dt_s, dt_);
     if (fault_at_step_ && steps_ == *fault_at_step_) throw NumericalFault("prescribed fault");
     ++steps_;
     StepReport r;
-    r.applied_drive_torque_Nm = 0.5 * control.actuation.drive_torque_Nm;  // shows applied != commanded
-    r.extras["probe_m"] = static_cast<double>(steps_);
+    r.applied_drive_torque_Nm = 0.5 * actuation.drive_torque_Nm;  // shows applied != commanded
+    // A typed output that counts the periods: recorded on the row it applies to.
+    r.energy = EnergyAudit{};
+    r.energy->drive_work_J = static_cast<double>(steps_);
     return r;
   }
-  std::optional<int> fault_at_step_;
 
- private:
   Path path_;
   double dt_;
   int steps_ = 0;
@@ -232,7 +237,9 @@ TEST(Runner, ReachTimeAndMetricsOfAStraightRunByHand) {
   // Open loop: no Block B forces and no resolved acceleration to record.
   EXPECT_FALSE(r.rows[10].forces.has_value());
   EXPECT_FALSE(r.rows[10].accel_cmd_world_mps2.has_value());
-  EXPECT_EQ(r.rows[10].extras.at("probe_m"), 11.0);
+  ASSERT_TRUE(r.rows[10].energy.has_value());
+  EXPECT_EQ(r.rows[10].energy->drive_work_J, 11.0);
+  EXPECT_FALSE(r.rows.back().energy.has_value());  // the last row: nothing applied
 }
 
 TEST(Runner, CollisionTimeByHand) {
@@ -468,22 +475,25 @@ TEST(CommandFile, ATrajectoryIsACommandFileWithTheSameActuation) {
 
 // --- Writers ---
 
-TEST(TrajectoryCsv, HeaderIsTheSharedFormatThenSortedExtras) {
+TEST(TrajectoryCsv, HeaderIsTheSharedFormatThenTheSortedPlantOutputs) {
   const std::string expected_fixed =
       "t_s,x_m,y_m,heading_rad,steer_rad,steer_cmd_rad,v_x_mps,v_y_mps,yaw_rate_radps,"
       "omega1_radps,omega2_radps,omega3_radps,drive_torque_Nm,clearance_m,Fx1_N,Fy1_N,Fx2_N,Fy2_N,Fx3_N,Fy3_N,"
       "Gx1_N,Gy1_N,Gx2_N,Gy2_N,Gx3_N,Gy3_N,accel_cmd_x_mps2,accel_cmd_y_mps2,sensed_x_m,sensed_y_m,sensed_range_m,"
       "accel_feasible_x_mps2,accel_feasible_y_mps2,rolling_speed_mps";
+  // Row a has the energy audit (steer_work_J NaN: left out), row b not.
   RunRecord a, b;
-  a.extras["zeta_N"] = 1.0;
-  b.extras["alpha_m"] = 2.0;
+  a.energy = EnergyAudit{3.0, 4.0, 1.0, std::nan("")};
   const std::string csv = trajectory_csv({a, b});
   const std::string header = csv.substr(0, csv.find('\n'));
-  EXPECT_EQ(header, expected_fixed + ",alpha_m,zeta_N");
-  // Row a has no alpha_m: an empty cell, and no NaN anywhere.
+  EXPECT_EQ(header, expected_fixed + ",drive_work_J,kinetic_energy_J,steer_torque_Nm");
+  // Row b has none of them: empty cells, and no NaN anywhere.
   EXPECT_EQ(csv.find("nan"), std::string::npos);
-  const std::string row_a = csv.substr(csv.find('\n') + 1, csv.find('\n', csv.find('\n') + 1) - csv.find('\n') - 1);
-  EXPECT_EQ(row_a.substr(row_a.size() - 3), ",,1");
+  const std::size_t b_start = csv.find('\n', csv.find('\n') + 1) + 1;
+  const std::string row_a = csv.substr(csv.find('\n') + 1, b_start - csv.find('\n') - 2);
+  EXPECT_EQ(row_a.substr(row_a.size() - 6), ",1,3,4");
+  const std::string row_b = csv.substr(b_start, csv.size() - b_start - 1);
+  EXPECT_EQ(row_b.substr(row_b.size() - 3), ",,,");
 }
 
 TEST(RunDir, WritesTheThreeFilesAtomicallyWithTheSummaryKeys) {

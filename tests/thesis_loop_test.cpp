@@ -12,6 +12,7 @@
 #include "model/thesis_dynamics.hpp"
 #include "model/thesis_plant.hpp"
 #include "test_util.hpp"
+#include "controller_drive.hpp"
 
 namespace trike {
 namespace {
@@ -65,7 +66,7 @@ std::vector<Sample> run_split(const LoopSetup& s, int steps) {
   for (int k = 0; k < steps; ++k) {
     const PlanarState st = plant.state();
     out.push_back({st.position_m, st.heading_rad});
-    plant.advance(ctl.update(st, closest_points(s, st.position_m)), s.ctl.control_period_s);
+    advance_with(plant, ctl.update(st, closest_points(s, st.position_m)), s.ctl.control_period_s);
   }
   return out;
 }
@@ -149,7 +150,7 @@ TEST(ThesisLoop, StraightLineFirstStepCountsTheAccelerationTwice) {
   const ControlOutput u = ctl.update(plant.state(), {});
   const double a = u.accel_cmd_world_mps2.norm();
   EXPECT_TRUE(test::Near(a, 1.5 / 20.0 * 9.0 * std::sqrt(2.0), 1e-14));
-  plant.advance(u, 0.01);
+  advance_with(plant, u, 0.01);
   // The plant reports the forkin() velocity (one a dt) ...
   EXPECT_TRUE(test::Near(plant.state().velocity_mps.norm(), a * 0.01, 1e-12));
   // ... and the controller adds the carried a dt: the loop's V is 2 a dt.
@@ -223,7 +224,7 @@ TEST(ThesisLoop, OpenLoopStraightLineFollowsTheLoopsDoubleCount) {
   const double dt = 0.01, a = 0.5 / (0.07 * 23.3);
   const int n = 100;
   StepReport last;
-  for (int k = 0; k < n; ++k) last = plant.advance(u, dt);
+  for (int k = 0; k < n; ++k) last = advance_with(plant, u, dt);
   EXPECT_TRUE(test::Near(plant.state().velocity_mps.x(), (2 * n - 1) * a * dt, 1e-12));
   EXPECT_TRUE(test::Near(last.applied_drive_torque_Nm, 0.5, 1e-12));  // Block B returns the applied torque
   EXPECT_NEAR(plant.state().velocity_mps.y(), 0.0, 1e-15);

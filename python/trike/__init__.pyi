@@ -105,10 +105,26 @@ class ControlOutput:
     nearest_obstacle: SensedPoint
     def __init__(self) -> None: ...
 
+class ContactOutputs:
+    normal_force_N: List[float]
+    slip_mps: List[Vec2]
+    wheel_angle_rad: List[float]
+    accel_realized_world_mps2: Vec2
+    cm_height_m: float
+    roll_rad: float
+    pitch_rad: float
+
+class EnergyAudit:
+    kinetic_energy_J: float
+    steer_torque_Nm: float
+    drive_work_J: float
+    steer_work_J: float
+
 class StepReport:
     applied_drive_torque_Nm: float
     forces: Optional[WheelForces]
-    extras: Dict[str, float]
+    contact: Optional[ContactOutputs]
+    energy: Optional[EnergyAudit]
 
 SceneValue = Union[bool, int, float, str, Sequence[Any], Dict[str, Any]]
 

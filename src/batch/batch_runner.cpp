@@ -12,7 +12,9 @@
 #include <cstdint>
 
 #include "recording/output_path.hpp"
+#include "recording/run_dir.hpp"
 #include "recording/text_format.hpp"
+#include "runner/plant_registry.hpp"
 #include "runner/outcome.hpp"
 #include "runner/plant_factory.hpp"
 #include "runner/runner.hpp"
@@ -272,15 +274,11 @@ void link_plant_dir(const fs::path& from, const fs::path& to) {
   }
 }
 
-// Rough relative cost of one control period on each plant, used only to
-// start the longest pairs first (so that no worker is left with a long pair
-// while the others idle at the end); results do not depend on it. Measured
-// on the thesis scenes with their recording: thesis loop 5 us, exact plant
-// 11 us, Bullet about 200 us per control period.
+// Rough relative cost of one control period on each plant (the registry's),
+// used only to start the longest pairs first (so that no worker is left with
+// a long pair while the others idle at the end); results do not depend on it.
 double cost_per_period(const std::string& plant) {
-  if (plant == "thesis") return 1.0;
-  if (plant == "exact") return 2.0;
-  if (plant == "bullet") return 40.0;
+  if (const PlantDescriptor* d = find_plant_descriptor(plant)) return d->relative_cost_per_period;
   return 10.0;
 }
 

@@ -16,6 +16,8 @@
 
 #include "cli/run_support.hpp"
 #include "recording/output_path.hpp"
+#include "runner/plant_registry.hpp"
+#include "recording/run_dir.hpp"
 #include "runner/compare.hpp"
 #include "render/renderer.hpp"
 #include "scene/input_error.hpp"
@@ -124,8 +126,14 @@ void compare(const CompareOptions& o) {
   const Scene scene = load_scene(o.scene_path);
   const std::vector<std::string> plants = split_plants(o.plants);
   const std::vector<std::string> laws = split_laws(o.laws);
-  if (!laws.empty() && std::find(laws.begin(), laws.end(), "thesis") == laws.end() &&
-      std::all_of(plants.begin(), plants.end(), [](const std::string& p) { return p == "thesis"; }))
+  // A plant that does not run every law (the thesis loop) runs the thesis law only.
+  auto runs_law = [](const std::string& plant, const std::string& law) {
+    const PlantDescriptor* d = find_plant_descriptor(plant);
+    return law == "thesis" || !d || d->runs_every_law;
+  };
+  if (!laws.empty() && std::none_of(laws.begin(), laws.end(), [&](const std::string& law) {
+        return std::any_of(plants.begin(), plants.end(), [&](const std::string& p) { return runs_law(p, law); });
+      }))
     throw InputError("--laws: the thesis loop runs the thesis law only, so --plants thesis with --laws " + o.laws +
                      " runs nothing");
   // One thread per job: beyond 256 a typo would spawn thousands of threads.
@@ -157,7 +165,7 @@ void compare(const CompareOptions& o) {
     for (const auto& law : laws) {
       Group g{"-" + law, {}, {}};
       for (const auto& plant : plants)
-        if (plant != "thesis" || law == "thesis") {
+        if (runs_law(plant, law)) {
           g.runs.push_back(plant + g.suffix);
           g.plants.push_back(plant);
         }
@@ -194,7 +202,11 @@ void compare(const CompareOptions& o) {
   std::vector<std::exception_ptr> errors(job_list.size());
   std::vector<std::size_t> order(job_list.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_partition(order.begin(), order.end(), [&](std::size_t i) { return job_list[i].plant == "bullet"; });
+  auto cost = [&](std::size_t i) {
+    const PlantDescriptor* d = find_plant_descriptor(job_list[i].plant);
+    return d ? d->relative_cost_per_period : 1.0;
+  };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cost(a) > cost(b); });
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
     for (std::size_t k = next++; k < order.size(); k = next++) {

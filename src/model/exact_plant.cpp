@@ -38,10 +38,21 @@ ExactPlant::ExactPlant(const TricycleParams& robot, const SteeringServoParams& s
       servo_(servo),
       options_(options),
       dynamics_(dynamics),
+      start_position_m_(start_position_m),
+      start_heading_rad_(start_heading_rad),
       position_m_(start_position_m),
       heading_rad_(start_heading_rad) {
   if (!(options_.substep_s > 0.0) || !std::isfinite(options_.substep_s))
     throw NumericalFault("exact plant: substep_s must be finite and > 0");
+}
+
+void ExactPlant::reset() {
+  position_m_ = start_position_m_;
+  heading_rad_ = start_heading_rad_;
+  dyn_ = ReferenceState{};
+  time_s_ = 0.0;
+  drive_work_J_ = 0.0;
+  steer_work_J_ = 0.0;
 }
 
 void ExactPlant::set_dynamic_state(const ReferenceState& s) { dyn_ = s; }
@@ -106,7 +117,7 @@ void ExactPlant::advance_realistic(double tau1, double steer_cmd, double dt, int
 void ExactPlant::advance_ideal(double tau1, double steer_cmd, double dt, int substeps) {
   const double r1 = robot_.front_wheel_radius_m, b = robot_.wheelbase_m;
   const double delta0 = dyn_.steer_rad;
-  const double ramp_rate = (steer_cmd - delta0) / dt;
+  const double ramp_rate = IdealSteerRamp{delta0, steer_cmd}.rate_radps(dt);
 
   // Rate jump at the period boundary: p_u continuous, the impulse's work is
   // the kinetic-energy change (header comment).
@@ -149,17 +160,16 @@ void ExactPlant::advance_ideal(double tau1, double steer_cmd, double dt, int sub
   steer_work_J_ = y(5);
 }
 
-StepReport ExactPlant::advance(const ControlOutput& control, double dt_s) {
-  const double tau1 = control.actuation.drive_torque_Nm, raw_steer_cmd = control.actuation.steer_cmd_rad;
+StepReport ExactPlant::do_advance(const Actuation& actuation, double dt_s, const std::optional<ResolvedCommand>&) {
+  const double tau1 = actuation.drive_torque_Nm, raw_steer_cmd = actuation.steer_cmd_rad;
   if (!(dt_s > 0.0) || !std::isfinite(dt_s)) throw NumericalFault("exact plant: control period must be finite and > 0");
   if (!std::isfinite(tau1) || !std::isfinite(raw_steer_cmd))
     throw NumericalFault("exact plant: non-finite actuation (drive torque " + std::to_string(tau1) +
                          " N m, steering command " + std::to_string(raw_steer_cmd) + " rad)");
-  // The steering joint turns the short way to the commanded direction: Block
-  // A's atan2 jumps by 2 pi where the velocity points straight back, and a
-  // servo taking the raw difference would swing the wheel round (ERRATA L10).
-  const double steer_cmd =
-      dyn_.steer_rad + std::remainder(raw_steer_cmd - dyn_.steer_rad, 2.0 * std::numbers::pi);
+  // The steering joint turns the short way to the commanded direction (a
+  // servo taking the raw difference would swing the wheel round, ERRATA L10):
+  // the realistic servo's set point is the ideal ramp's end.
+  const double steer_cmd = IdealSteerRamp::toward(dyn_.steer_rad, raw_steer_cmd).to_rad;
   // The small slack keeps dt_c = 10 substeps from becoming 11 by round-off.
   const int substeps = std::max(1, static_cast<int>(std::ceil(dt_s / options_.substep_s - 1e-9)));
 
@@ -182,10 +192,7 @@ StepReport ExactPlant::advance(const ControlOutput& control, double dt_s) {
   StepReport report;
   report.applied_drive_torque_Nm = tau1;
   report.forces = end.forces;
-  report.extras["kinetic_energy_J"] = kinetic_energy_J();
-  report.extras["steer_torque_Nm"] = tau_s_end;
-  report.extras["drive_work_J"] = drive_work_J_;
-  report.extras["steer_work_J"] = steer_work_J_;
+  report.energy = EnergyAudit{kinetic_energy_J(), tau_s_end, drive_work_J_, steer_work_J_};
   return report;
 }
 

@@ -3,7 +3,7 @@
 // integrated as a true forward dynamics from the actuator inputs.
 //
 // Each control period of dt_c is cut into n = ceil(dt_c / substep_s) equal RK4
-// steps. The drive torque tau_1 = control.actuation.drive_torque_Nm is held
+// steps. The drive torque tau_1 = actuation.drive_torque_Nm is held
 // over the period (zero-order hold). The steering:
 //   realistic: the servo torque tau_s = k_s (delta_r - delta) - b_s delta-dot
 //              (SteeringServoParams::torque_Nm) is evaluated at every RK4
@@ -28,14 +28,14 @@
 // state(): the CM world velocity, yaw rate and wheel rates follow from the
 // generalized speeds through the rolling constraints (reference_twist), so the
 // constraints hold by construction. StepReport: applied tau_1, the reference
-// F, G at the end of the period, extras "kinetic_energy_J",
-// "steer_torque_Nm" (tau_s at the end of the period), "drive_work_J" and
-// "steer_work_J" (cumulative since the start).
+// F, G at the end of the period, and the energy audit (kinetic energy and
+// tau_s at the end of the period, the drive and steering work since the
+// start).
 
-#include "controller/steering_servo.hpp"
+#include "model/exact_plant_options.hpp"
+#include "model/plant.hpp"
 #include "model/reference_dynamics.hpp"
-#include "runner/plant.hpp"
-#include "scene/scene.hpp"
+#include "model/steering_servo.hpp"
 
 namespace trike {
 
@@ -47,7 +47,7 @@ class ExactPlant : public Plant {
 
   std::string name() const override { return "exact"; }
   PlanarState state() const override;
-  StepReport advance(const ControlOutput& control, double dt_s) override;
+  void reset() override;  // back to rest at the start pose (also undoes set_dynamic_state)
 
   // Start from a moving or steered state instead of rest (tests, replays).
   // With the ideal servo, the steering angle is also the previous command.
@@ -59,6 +59,8 @@ class ExactPlant : public Plant {
   double steer_work_J() const { return steer_work_J_; }  // integral of tau_s delta-dot since the start
 
  private:
+  StepReport do_advance(const Actuation& actuation, double dt_s,
+                        const std::optional<ResolvedCommand>& resolved) override;
   void advance_realistic(double drive_torque_Nm, double steer_cmd_rad, double dt_s, int substeps);
   void advance_ideal(double drive_torque_Nm, double steer_cmd_rad, double dt_s, int substeps);
   void check_finite(const char* where) const;
@@ -67,6 +69,8 @@ class ExactPlant : public Plant {
   SteeringServoParams servo_;
   ExactPlantOptions options_;
   ReferenceDynamicsOptions dynamics_;
+  Vec2 start_position_m_;
+  double start_heading_rad_;
   Vec2 position_m_;        // CM, world frame
   double heading_rad_;     // theta
   ReferenceState dyn_;     // delta, u, delta-dot

@@ -16,10 +16,23 @@ ThesisPlant::ThesisPlant(const TricycleParams& robot, const SteeringServoParams&
       servo_(servo),
       options_(options),
       start_position_m_(start_position_m),
+      start_heading_rad_(start_heading_rad),
       position_m_(start_position_m),
       body_accumulated_m_(Vec2::Zero()),
       heading_rad_(start_heading_rad),
       rolling_velocity_body_mps_(Vec2::Zero()) {}
+
+void ThesisPlant::reset() {
+  position_m_ = start_position_m_;
+  body_accumulated_m_ = Vec2::Zero();
+  heading_rad_ = start_heading_rad_;
+  rolling_velocity_body_mps_ = Vec2::Zero();
+  yaw_rate_radps_ = 0.0;
+  steer_rad_ = 0.0;
+  steer_rate_radps_ = 0.0;
+  wheel_rate_radps_ = {0.0, 0.0, 0.0};
+  last_accel_body_mps2_ = Vec2::Zero();
+}
 
 PlanarState ThesisPlant::state() const {
   PlanarState s;
@@ -33,10 +46,9 @@ PlanarState ThesisPlant::state() const {
   return s;
 }
 
-ControlOutput ThesisPlant::open_loop_control(const Actuation& actuation, double steer_before_rad, double dt) const {
-  ControlOutput u;
-  u.open_loop = true;
-  u.actuation = actuation;
+ResolvedCommand ThesisPlant::open_loop_command(const Actuation& actuation, double steer_before_rad,
+                                               double dt) const {
+  ResolvedCommand u;
   const Vec2 loop_velocity = rolling_velocity_body_mps_ + last_accel_body_mps2_ * dt;
   u.block_a = inverse_kinematics(robot_, loop_velocity);
   const double b = robot_.wheelbase_m, c = robot_.rear_axle_to_cm_m;
@@ -53,13 +65,14 @@ ControlOutput ThesisPlant::open_loop_control(const Actuation& actuation, double 
   const double tau_at_a0 = torque_for(a0), tau_per_u_dot = torque_for(a0 + e) - tau_at_a0;
   if (!(std::abs(tau_per_u_dot) > 0.0) || !std::isfinite(tau_per_u_dot))
     throw NumericalFault("thesis loop (open loop): drive torque does not move the robot at delta = " + std::to_string(d));
-  u.accel_cmd_body_mps2 = a0 + ((actuation.drive_torque_Nm - tau_at_a0) / tau_per_u_dot) * e;
+  u.accel_body_mps2 = a0 + ((actuation.drive_torque_Nm - tau_at_a0) / tau_per_u_dot) * e;
   return u;
 }
 
-StepReport ThesisPlant::advance(const ControlOutput& closed_loop_control, double dt) {
+StepReport ThesisPlant::do_advance(const Actuation& actuation, double dt,
+                                   const std::optional<ResolvedCommand>& resolved) {
   // 1. Steering servo, TRAJ.C's update order and integration.
-  const double steer_cmd = closed_loop_control.actuation.steer_cmd_rad;
+  const double steer_cmd = actuation.steer_cmd_rad;
   const double steer_before = steer_rad_;
   if (servo_.mode == SteeringMode::Ideal) {
     steer_rate_radps_ = (steer_cmd - steer_rad_) / dt;  // recorded only; the loop has J_w1 = 0
@@ -71,13 +84,11 @@ StepReport ThesisPlant::advance(const ControlOutput& closed_loop_control, double
     steer_rad_ += steer_rate_radps_ * dt + 0.5 * steer_accel * dt * dt;
   }
 
-  const ControlOutput control = closed_loop_control.open_loop
-                                    ? open_loop_control(closed_loop_control.actuation, steer_before, dt)
-                                    : closed_loop_control;
+  const ResolvedCommand control = resolved ? *resolved : open_loop_command(actuation, steer_before, dt);
 
   // 2. Block B at the new steering angle, fed the controller's resolved
   // acceleration and Block A outputs (TRAJ.C calls invdyn(ax, ay, ohm2, dqk, del)).
-  const ThesisInverseDynamicsInput in{control.accel_cmd_body_mps2, control.block_a.omega2_radps,
+  const ThesisInverseDynamicsInput in{control.accel_body_mps2, control.block_a.omega2_radps,
                                       control.block_a.yaw_rate_radps, steer_rad_};
   const ThesisInverseDynamicsOutput inv = thesis_inverse_dynamics(robot_, in);
   if (!inv.solved) throw NumericalFault("thesis loop: the 5x5 system of eq. 3.56 is singular at delta = " +

@@ -18,7 +18,9 @@
 // is reproduced exactly while the controller stays plant-agnostic.
 // Quirks and departures are listed in src/model/ERRATA.md.
 //
-// Open loop (ControlOutput::open_loop, replay of tau_1 and delta_r): there is
+// Closed loop, the controller hands its resolved acceleration and Block A
+// outputs over as the ResolvedCommand of advance() (model/plant.hpp).
+// Open loop (no ResolvedCommand, replay of tau_1 and delta_r): there is
 // no controller to carry v += a dt or to supply the resolved acceleration, so
 // the plant does both itself: Block A is fed its own loop velocity
 // v + a_prev dt, and the acceleration is the one the thesis model assigns to
@@ -29,9 +31,10 @@
 // u-dot, so two Block B evaluations give u-dot. Steps 2-6 then run as in the
 // closed loop, and Block B returns the applied tau_1 by construction.
 
-#include "controller/steering_servo.hpp"
-#include "runner/plant.hpp"
-#include "scene/scene.hpp"
+#include "model/plant.hpp"
+#include "model/steering_servo.hpp"
+#include "model/thesis_plant_options.hpp"
+#include "model/tricycle_params.hpp"
 
 namespace trike {
 
@@ -42,13 +45,17 @@ class ThesisPlant : public Plant {
 
   std::string name() const override { return "thesis"; }
   PlanarState state() const override;
-  StepReport advance(const ControlOutput& control, double dt_s) override;
+  void reset() override;
 
  private:
+  StepReport do_advance(const Actuation& actuation, double dt_s,
+                        const std::optional<ResolvedCommand>& resolved) override;
+
   TricycleParams robot_;
   SteeringServoParams servo_;
   ThesisLoopOptions options_;
   Vec2 start_position_m_;
+  double start_heading_rad_;
   // Loop variables of TRAJ.C, double precision.
   Vec2 position_m_;                 // X, Y (world)
   Vec2 body_accumulated_m_;         // x, y of the literal body-frame accumulation
@@ -61,7 +68,7 @@ class ThesisPlant : public Plant {
   Vec2 last_accel_body_mps2_ = Vec2::Zero();          // a of the last step (open loop carries it)
 
   // The controller-side quantities of an open-loop step (see above).
-  ControlOutput open_loop_control(const Actuation& actuation, double steer_before_rad, double dt_s) const;
+  ResolvedCommand open_loop_command(const Actuation& actuation, double steer_before_rad, double dt_s) const;
 };
 
 }  // namespace trike

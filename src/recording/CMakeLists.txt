@@ -1,5 +1,6 @@
 # Recording a run: trajectory.csv, summary.json and scene.toml writers, and
-# atomic file writes. Uses the runner's record types (header-only).
+# atomic file writes, and the run directory of them. Above the runner: it
+# writes the runner's records.
 add_library(trike_recording
   text_format.cpp
   output_path.cpp
@@ -7,6 +8,7 @@ add_library(trike_recording
   summary_json.cpp
   scene_toml.cpp
   trajectory_table.cpp
+  run_dir.cpp
 )
 target_include_directories(trike_recording PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
-target_link_libraries(trike_recording PUBLIC trike_scene trike_controller nlohmann_json::nlohmann_json PRIVATE trike_warnings)
+target_link_libraries(trike_recording PUBLIC trike_runner trike_scene trike_controller nlohmann_json::nlohmann_json PRIVATE trike_warnings)

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "recording/text_format.hpp"
+#include "runner/plant_registry.hpp"
 
 namespace trike {
 
@@ -10,6 +11,11 @@ namespace {
 std::string f(double v) { return format_toml_float(v); }
 std::string point(const Vec2& p) { return "[" + f(p.x()) + ", " + f(p.y()) + "]"; }
 std::string range(const Range& r) { return "[" + f(r.lo) + ", " + f(r.hi) + "]"; }
+std::string scalar(const TomlScalar& v) {
+  if (const double* d = std::get_if<double>(&v)) return f(*d);
+  if (const long long* i = std::get_if<long long>(&v)) return std::to_string(*i);
+  return toml_quoted(std::get<std::string>(v));
+}
 }  // namespace
 
 std::string scene_to_toml(const Scene& s) {
@@ -76,20 +82,11 @@ std::string scene_to_toml(const Scene& s) {
     if (s.expect.min_clearance_m) o << "min_clearance_m = " << range(*s.expect.min_clearance_m) << "\n";
   }
 
-  o << "\n[thesis]\n";
-  o << "position_integration = "
-    << (s.thesis.position == ThesisPositionIntegration::World ? "\"world\"" : "\"literal_body\"") << "\n";
-
-  o << "\n[exact]\n";
-  o << "substep_s = " << f(s.exact.substep_s) << "\n";
-
-  o << "\n[bullet]\n";
-  o << "physics_step_s = " << f(s.bullet.physics_step_s) << "\n";
-  o << "solver_iterations = " << s.bullet.solver_iterations << "\n";
-  o << "friction = " << f(s.bullet.friction) << "\n";
-  o << "wheel_shape = " << (s.bullet.wheel_shape == WheelShape::Sphere ? "\"sphere\"" : "\"cylinder\"") << "\n";
-  o << "cm_height_m = " << f(s.bullet.cm_height_m) << "\n";
-  o << "obstacle_height_m = " << f(s.bullet.obstacle_height_m) << "\n";
+  // Each plant's table, in registration order.
+  for (const PlantDescriptor& plant : plant_registry()) {
+    o << "\n[" << plant.name << "]\n";
+    for (const auto& [key, value] : plant.toml_table(s)) o << key << " = " << scalar(value) << "\n";
+  }
 
   o << "\n[sensor]\n";
   o << "kind = " << (s.sensor.kind == SensorKind::Exact ? "\"exact\"" : "\"raycast\"") << "\n";

@@ -1,7 +1,7 @@
 #include "recording/trajectory_csv.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -20,12 +20,76 @@ const std::vector<std::string>& trajectory_fixed_columns() {
   return columns;
 }
 
+namespace {
+
+std::vector<PlantOutputColumn> make_plant_columns() {
+  using Row = const RunRecord&;
+  using Value = std::optional<double>;
+  std::vector<PlantOutputColumn> c = {
+      {"kinetic_energy_J", [](Row r) -> Value { return r.energy ? Value(r.energy->kinetic_energy_J) : std::nullopt; }},
+      {"steer_torque_Nm", [](Row r) -> Value { return r.energy ? Value(r.energy->steer_torque_Nm) : std::nullopt; }},
+      {"drive_work_J", [](Row r) -> Value { return r.energy ? Value(r.energy->drive_work_J) : std::nullopt; }},
+      {"steer_work_J", [](Row r) -> Value { return r.energy ? Value(r.energy->steer_work_J) : std::nullopt; }},
+      {"accel_real_x_mps2",
+       [](Row r) -> Value { return r.contact ? Value(r.contact->accel_realized_world_mps2.x()) : std::nullopt; }},
+      {"accel_real_y_mps2",
+       [](Row r) -> Value { return r.contact ? Value(r.contact->accel_realized_world_mps2.y()) : std::nullopt; }},
+      {"cm_height_m", [](Row r) -> Value { return r.contact ? Value(r.contact->cm_height_m) : std::nullopt; }},
+      {"roll_rad", [](Row r) -> Value { return r.contact ? Value(r.contact->roll_rad) : std::nullopt; }},
+      {"pitch_rad", [](Row r) -> Value { return r.contact ? Value(r.contact->pitch_rad) : std::nullopt; }},
+  };
+  // Per wheel; a capture-less lambda per (quantity, wheel) through a template.
+  auto per_wheel = [&c]<std::size_t i>(std::integral_constant<std::size_t, i>) {
+    const std::string n = std::to_string(i + 1);
+    c.push_back({"contact_normal" + n + "_N",
+                 [](Row r) -> Value { return r.contact ? Value(r.contact->normal_force_N[i]) : std::nullopt; }});
+    c.push_back({"slip_long" + n + "_mps",
+                 [](Row r) -> Value { return r.contact ? Value(r.contact->slip_mps[i].x()) : std::nullopt; }});
+    c.push_back({"slip_lat" + n + "_mps",
+                 [](Row r) -> Value { return r.contact ? Value(r.contact->slip_mps[i].y()) : std::nullopt; }});
+    c.push_back({"wheel" + n + "_angle_rad",
+                 [](Row r) -> Value { return r.contact ? Value(r.contact->wheel_angle_rad[i]) : std::nullopt; }});
+    // Block B's G beside the engine's: written where the plant reports contact.
+    c.push_back({"blockb_Gx" + n + "_N",
+                 [](Row r) -> Value { return r.contact ? Value(r.block_b_forces.friction_N[i].x()) : std::nullopt; }});
+    c.push_back({"blockb_Gy" + n + "_N",
+                 [](Row r) -> Value { return r.contact ? Value(r.block_b_forces.friction_N[i].y()) : std::nullopt; }});
+  };
+  per_wheel(std::integral_constant<std::size_t, 0>{});
+  per_wheel(std::integral_constant<std::size_t, 1>{});
+  per_wheel(std::integral_constant<std::size_t, 2>{});
+  std::sort(c.begin(), c.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
+  return c;
+}
+
+}  // namespace
+
+const std::vector<PlantOutputColumn>& trajectory_plant_columns() {
+  static const std::vector<PlantOutputColumn> columns = make_plant_columns();
+  return columns;
+}
+
+namespace {
+
+bool has_finite(const PlantOutputColumn& column, const RunRecord& row) {
+  const std::optional<double> v = column.value(row);
+  return v && std::isfinite(*v);
+}
+
+// The plant-output columns some row has a finite value for, in name order.
+std::vector<const PlantOutputColumn*> present_plant_columns(const std::vector<RunRecord>& rows) {
+  std::vector<const PlantOutputColumn*> present;
+  for (const PlantOutputColumn& column : trajectory_plant_columns())
+    if (std::any_of(rows.begin(), rows.end(), [&](const RunRecord& r) { return has_finite(column, r); }))
+      present.push_back(&column);
+  return present;
+}
+
+}  // namespace
+
 std::vector<std::string> trajectory_columns(const std::vector<RunRecord>& rows) {
-  std::set<std::string> extras;
-  for (const auto& r : rows)
-    for (const auto& [name, value] : r.extras) extras.insert(name);
   std::vector<std::string> columns = trajectory_fixed_columns();
-  columns.insert(columns.end(), extras.begin(), extras.end());
+  for (const PlantOutputColumn* column : present_plant_columns(rows)) columns.push_back(column->name);
   return columns;
 }
 
@@ -45,8 +109,7 @@ void empty_cells(std::ostream& out, int n) {
 
 void write_trajectory_csv(std::ostream& out, const std::vector<RunRecord>& rows) {
   const std::vector<std::string> columns = trajectory_columns(rows);
-  const std::vector<std::string> extra_names(columns.begin() + static_cast<long>(trajectory_fixed_columns().size()),
-                                             columns.end());
+  const std::vector<const PlantOutputColumn*> plant_columns = present_plant_columns(rows);
   for (std::size_t i = 0; i < columns.size(); ++i) out << (i ? "," : "") << columns[i];
   out << '\n';
   for (const RunRecord& r : rows) {
@@ -90,8 +153,8 @@ void write_trajectory_csv(std::ostream& out, const std::vector<RunRecord>& rows)
       empty_cells(out, 2);
     }
     cell(out, r.rolling_speed_mps);
-    for (const auto& name : extra_names) {
-      if (auto it = r.extras.find(name); it != r.extras.end()) cell(out, it->second); else empty_cells(out, 1);
+    for (const PlantOutputColumn* column : plant_columns) {
+      if (has_finite(*column, r)) cell(out, *column->value(r)); else empty_cells(out, 1);
     }
     out << '\n';
   }

@@ -1,5 +1,6 @@
 #include "recording/trajectory_table.hpp"
 
+#include <cmath>
 #include <limits>
 
 #include "recording/trajectory_csv.hpp"
@@ -57,11 +58,13 @@ TrajectoryTable trajectory_table(const std::vector<RunRecord>& rows) {
       skip(2);
     }
     put(r.rolling_speed_mps);
-    // The extra columns and each row's extras are both sorted by name: one merge walk.
+    // The plant-output columns of trajectory_columns(), in the same name order.
     std::size_t e = fixed;
-    for (const auto& [name, value] : r.extras) {
-      while (e < table.columns.size() && table.columns[e] < name) ++e;
-      if (e < table.columns.size() && table.columns[e] == name) table.values[e][k] = value;
+    for (const PlantOutputColumn& column : trajectory_plant_columns()) {
+      if (e == table.columns.size()) break;
+      if (table.columns[e] != column.name) continue;
+      if (const std::optional<double> v = column.value(r); v && std::isfinite(*v)) table.values[e][k] = *v;
+      ++e;
     }
   }
   return table;

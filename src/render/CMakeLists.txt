@@ -17,7 +17,7 @@ add_library(trike_render
 )
 target_include_directories(trike_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(trike_render
-  PUBLIC Eigen3::Eigen
+  PUBLIC Eigen3::Eigen trike_runner
   PRIVATE PkgConfig::OSMESA PkgConfig::STB PNG::PNG nlohmann_json::nlohmann_json Threads::Threads trike_warnings)
 if(EGL_FOUND)
   target_sources(trike_render PRIVATE egl_context.cpp)

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "render/canvas2d.hpp"
+#include "runner/plant_registry.hpp"
 
 namespace trike::render::style {
 
@@ -19,11 +20,10 @@ inline const Color kInfluence = rgb_hex(0x8C8C8C, 0.10f);
 inline const Color kInfluenceEdge = rgb_hex(0x8C8C8C, 0.55f);
 inline const Color kSensed = rgb_hex(0xC0392B);
 
-// thesis blue, exact orange, bullet green (matplotlib's tab10 order), then more.
+// A registered plant's own colour (thesis blue, exact orange, bullet green:
+// matplotlib's tab10 order), then more.
 inline Color plant_color(const std::string& plant, int index) {
-  if (plant == "thesis") return rgb_hex(0x1F77B4);
-  if (plant == "exact") return rgb_hex(0xFF7F0E);
-  if (plant == "bullet") return rgb_hex(0x2CA02C);
+  if (const PlantDescriptor* d = find_plant_descriptor(plant)) return rgb_hex(d->plot_color_rgb);
   static const std::uint32_t others[] = {0x9467BD, 0x8C564B, 0xE377C2, 0x17BECF, 0xBCBD22};
   return rgb_hex(others[static_cast<std::size_t>(index) % 5]);
 }

@@ -54,11 +54,6 @@ nlohmann::json pair_json(const std::string& a_name, const RunResult& a, const st
   return j;
 }
 
-double extra(const RunRecord& r, const std::string& name) {
-  const auto it = r.extras.find(name);
-  return it == r.extras.end() ? std::nan("") : it->second;
-}
-
 // Squared differences of the engine's G from Block B's (per wheel, and with
 // the rear side forces summed), accumulated over rows.
 struct GDifference {
@@ -79,18 +74,14 @@ nlohmann::json bullet_json(const RunResult& bullet) {
   int a_rows = 0;
   GDifference as_run, fed_feasible;
   for (const RunRecord& r : bullet.rows) {
-    if (r.extras.empty()) continue;  // the last row: nothing applied
-    for (int w = 1; w <= 3; ++w) max_slip = std::max(max_slip, std::abs(extra(r, "slip_lat" + std::to_string(w) + "_mps")));
+    if (!r.contact) continue;  // the last row: nothing applied
+    for (const Vec2& slip : r.contact->slip_mps) max_slip = std::max(max_slip, std::abs(slip.y()));
     if (r.forces) {
-      std::array<Vec2, 3> block_b;
-      for (int w = 0; w < 3; ++w)
-        block_b[static_cast<size_t>(w)] = Vec2(extra(r, "blockb_Gx" + std::to_string(w + 1) + "_N"),
-                                               extra(r, "blockb_Gy" + std::to_string(w + 1) + "_N"));
-      as_run.add(*r.forces, block_b);
+      as_run.add(*r.forces, r.block_b_forces.friction_N);
       if (r.block_b_feasible_forces) fed_feasible.add(*r.forces, r.block_b_feasible_forces->friction_N);
     }
     if (r.accel_cmd_world_mps2) {
-      const Vec2 real(extra(r, "accel_real_x_mps2"), extra(r, "accel_real_y_mps2"));
+      const Vec2& real = r.contact->accel_realized_world_mps2;
       a_sq += (real - *r.accel_cmd_world_mps2).squaredNorm();
       a_cmd_sq += r.accel_cmd_world_mps2->squaredNorm();
       if (r.accel_feasible_world_mps2) a_feasible_sq += (real - *r.accel_feasible_world_mps2).squaredNorm();

@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "runner/obstacle_sensor.hpp"
+#include "model/obstacle_sensor.hpp"
 #include "scene/scene.hpp"
 
 namespace trike {

@@ -24,14 +24,21 @@ double footprint_clearance_m(const BodyFootprint& f, const Vec2& position_m, dou
                                          geometry::Circle{obstacle.center_m, obstacle.radius_m});
 }
 
-std::optional<double> footprint_clearance_m(const BodyFootprint& f, const Vec2& position_m, double heading_rad,
-                                            const std::vector<Obstacle>& obstacles) {
-  std::optional<double> nearest;
-  for (const Obstacle& o : obstacles) {
-    const double d = footprint_clearance_m(f, position_m, heading_rad, o);
-    if (!nearest || d < *nearest) nearest = d;
+std::optional<ObstacleClearance> nearest_obstacle_clearance(const BodyFootprint& f, const Vec2& position_m,
+                                                            double heading_rad, const std::vector<Obstacle>& obstacles) {
+  std::optional<ObstacleClearance> nearest;
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    const double d = footprint_clearance_m(f, position_m, heading_rad, obstacles[i]);
+    if (!nearest || d <= nearest->clearance_m) nearest = ObstacleClearance{i, d};
   }
   return nearest;
+}
+
+std::optional<double> footprint_clearance_m(const BodyFootprint& f, const Vec2& position_m, double heading_rad,
+                                            const std::vector<Obstacle>& obstacles) {
+  const std::optional<ObstacleClearance> nearest = nearest_obstacle_clearance(f, position_m, heading_rad, obstacles);
+  if (!nearest) return std::nullopt;
+  return nearest->clearance_m;
 }
 
 namespace {

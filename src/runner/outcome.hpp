@@ -48,6 +48,14 @@ double footprint_clearance_m(const BodyFootprint& footprint, const Vec2& positio
 // Minimum over the obstacles; nullopt when there are none.
 std::optional<double> footprint_clearance_m(const BodyFootprint& footprint, const Vec2& position_m,
                                             double heading_rad, const std::vector<Obstacle>& obstacles);
+// The same minimum and the obstacle it is attained at (the last of equals,
+// which the "collided" reason names); nullopt when there are none.
+struct ObstacleClearance {
+  std::size_t index = 0;
+  double clearance_m = 0.0;
+};
+std::optional<ObstacleClearance> nearest_obstacle_clearance(const BodyFootprint& footprint, const Vec2& position_m,
+                                                            double heading_rad, const std::vector<Obstacle>& obstacles);
 
 // "Trapped": not at the goal, and the distance from the CM to the goal has
 // not decreased by more than `progress_m` over the last `window_s` seconds,

@@ -2,20 +2,24 @@
 
 #include <cmath>
 #include <nlohmann/json.hpp>
-#include <numbers>
 
-#include "model/exact_plant.hpp"
-#include "model/thesis_plant.hpp"
-#include "runner/exact_sensor.hpp"
-#include "scene/input_error.hpp"
-// PLANT HEADERS: each plant area adds its include here.
-#include "bullet_world/bullet_plant.hpp"
 #include "bullet_world/range_ring.hpp"
+#include "runner/exact_sensor.hpp"
+#include "runner/plant_registry.hpp"
+#include "scene/input_error.hpp"
 
 namespace trike {
 
 namespace {
-double heading_rad(const Scene& scene) { return scene.start_heading_deg * std::numbers::pi / 180.0; }
+RangeRingSettings range_ring_settings(const Scene& scene) {
+  RangeRingSettings s;
+  s.rays = scene.sensor.rays;
+  s.range_m = scene.sensor.range_m;
+  s.noise_std_m = scene.sensor.noise_std_m;
+  s.seed = scene.sensor.seed;
+  s.sensor_height_m = scene.bullet.cm_height_m;
+  return s;
+}
 
 std::string joined_plant_names() {
   std::string s;
@@ -25,21 +29,16 @@ std::string joined_plant_names() {
 }  // namespace
 
 const std::vector<std::string>& plant_names() {
-  // PLANT NAMES: each plant area adds its name here ("exact", "bullet").
-  static const std::vector<std::string> names = {"thesis", "exact", "bullet"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const PlantDescriptor& d : plant_registry()) n.push_back(d.name);
+    return n;
+  }();
   return names;
 }
 
 std::unique_ptr<Plant> make_plant(const std::string& name, const Scene& scene) {
-  if (name == "thesis")
-    return std::make_unique<ThesisPlant>(scene.robot, scene.steering, scene.thesis, scene.start_position_m,
-                                         heading_rad(scene));
-  // PLANT "exact": the exact analytic plant's area adds its branch here.
-  if (name == "exact")
-    return std::make_unique<ExactPlant>(scene.robot, scene.steering, scene.exact, scene.start_position_m,
-                                        heading_rad(scene));
-  // PLANT "bullet": the Bullet area adds its branch here.
-  if (name == "bullet") return std::make_unique<BulletPlant>(scene);
+  if (const PlantDescriptor* d = find_plant_descriptor(name)) return d->make(scene);
   throw InputError("--plant: unknown plant '" + name + "' (valid: " + joined_plant_names() + ")");
 }
 
@@ -48,11 +47,18 @@ std::unique_ptr<ObstacleSensor> make_sensor(const Scene& scene) {
     case SensorKind::Exact:
       return std::make_unique<ExactSensor>(scene.obstacles, scene.sensor.range_m);
     case SensorKind::Raycast:
-      // SENSOR "raycast": the Bullet area adds its branch here.
       return make_raycast_sensor(scene);
   }
   throw InputError((scene.source_path.empty() ? std::string("scene") : scene.source_path) +
                    ": sensor.kind: the raycast sensor is not available in this build (valid: exact)");
+}
+
+std::unique_ptr<ObstacleSensor> make_raycast_sensor(const Scene& scene) {
+  return make_raycast_sensor(scene.obstacles, scene.bullet.obstacle_height_m, range_ring_settings(scene));
+}
+
+nlohmann::json raycast_sensor_settings_json(const Scene& scene) {
+  return raycast_sensor_settings_json(range_ring_settings(scene));
 }
 
 ThesisController make_controller(const Scene& scene) {
@@ -89,29 +95,7 @@ nlohmann::json plant_settings_json(const std::string& name, const Scene& scene) 
     j["sensor"]["noise_std_m"] = scene.sensor.noise_std_m;
     j["sensor"]["seed"] = scene.sensor.seed;
   }
-  if (name == "thesis") {
-    j["thesis"] = {{"position_integration",
-                    scene.thesis.position == ThesisPositionIntegration::World ? "world" : "literal_body"}};
-  }
-  if (name == "exact") {
-    const ReferenceDynamicsOptions dyn;  // what make_plant builds
-    j["exact"] = {{"substep_s", scene.exact.substep_s},
-                  {"steer_inertia_coupled", dyn.steer_inertia_coupled},
-                  {"rear_wheel_yaw_inertia_kgm2", dyn.rear_wheel_yaw_inertia_kgm2},
-                  {"rear_lateral_split",
-                   dyn.rear_split == RearLateralSplit::EqualReaction ? "equal_reaction" : "equal_friction"},
-                  {"ideal_steering", "linear ramp between commands"}};
-  }
-  if (name == "bullet") {
-    j["bullet"] = {{"physics_step_s", scene.bullet.physics_step_s},
-                   {"solver_iterations", scene.bullet.solver_iterations},
-                   {"friction", scene.bullet.friction},
-                   {"wheel_shape", scene.bullet.wheel_shape == WheelShape::Sphere ? "sphere" : "cylinder"},
-                   {"cm_height_m", scene.bullet.cm_height_m},
-                   {"obstacle_height_m", scene.bullet.obstacle_height_m}};
-  }
-  // PLANT SETTINGS: a plant area adds further settings of its plant here.
-  if (name == "bullet") j["bullet"].update(bullet_settings_json(scene));
+  if (const PlantDescriptor* d = find_plant_descriptor(name)) j[name] = d->settings_json(scene);
   if (scene.sensor.kind == SensorKind::Raycast) j["sensor"].update(raycast_sensor_settings_json(scene));
   return j;
 }

@@ -1,28 +1,35 @@
 #pragma once
-// Building plants and sensors from a scene by name. Each plant's area adds
-// its branch in plant_factory.cpp.
+// Building plants and sensors from a scene by name. The plants come from the
+// plant registry (runner/plant_registry.hpp).
 
 #include <memory>
 #include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
-#include "runner/obstacle_sensor.hpp"
-#include "runner/plant.hpp"
+#include "controller/thesis_controller.hpp"
+#include "model/obstacle_sensor.hpp"
+#include "model/plant.hpp"
 #include "scene/scene.hpp"
 
 namespace trike {
 
-// Names accepted by make_plant, e.g. {"thesis", "exact", "bullet"}.
+// Names accepted by make_plant: the registry's, {"thesis", "exact", "bullet"}.
 const std::vector<std::string>& plant_names();
 
 // A plant starting at the scene's start pose. Unknown name: InputError
 // listing the valid names.
 std::unique_ptr<Plant> make_plant(const std::string& name, const Scene& scene);
 
-// The scene's sensor ([sensor] kind): exact geometry; raycast needs the Bullet
-// world and is added by that area.
+// The scene's sensor ([sensor] kind): exact geometry, or the raycast ring.
 std::unique_ptr<ObstacleSensor> make_sensor(const Scene& scene);
+
+// The raycast sensor of the scene for any plant ([sensor] rays, range_m,
+// noise_std_m, seed; the ring sits at bullet.cm_height_m): the exact cylinder
+// caster over the scene's obstacles (bullet_world/range_ring.hpp).
+std::unique_ptr<ObstacleSensor> make_raycast_sensor(const Scene& scene);
+// Its settings for summary.json "settings".
+nlohmann::json raycast_sensor_settings_json(const Scene& scene);
 
 // The thesis controller configured from the scene.
 ThesisController make_controller(const Scene& scene);

@@ -1,17 +1,11 @@
 #include "runner/runner.hpp"
 
 #include <cmath>
-#include <filesystem>
 #include <numbers>
-#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "model/feasible_accel.hpp"
 #include "model/numerical_fault.hpp"
-#include "recording/scene_toml.hpp"
-#include "recording/summary_json.hpp"
-#include "recording/text_format.hpp"
-#include "recording/trajectory_csv.hpp"
 
 namespace trike {
 
@@ -44,17 +38,17 @@ bool forces_finite(const WheelForces& f) {
   return true;
 }
 
-std::optional<SensedPoint> nearest(const std::vector<SensedPoint>& points) {
-  std::optional<SensedPoint> best;
-  for (const SensedPoint& p : points)
-    if (!best || p.range_m < best->range_m) best = p;
-  return best;
-}
-
 // What drives the plant in one period: the controller or a schedule.
 struct PeriodCommand {
   ControlOutput output;
   bool closed_loop = false;  // output carries the controller's Block B forces and acceleration
+
+  // What the plant gets beside the actuation: the controller's resolved
+  // acceleration and Block A outputs, closed loop only.
+  std::optional<ResolvedCommand> resolved() const {
+    if (!closed_loop) return std::nullopt;
+    return output.resolved();
+  }
 };
 
 template <class CommandSource>
@@ -118,6 +112,7 @@ RunResult run_loop(const Scene& scene, Plant& plant, ObstacleSensor& sensor, Com
     row.state = state;
     row.command = act;
     row.drive_torque_Nm = act.drive_torque_Nm;
+    row.block_b_forces = cmd.output.block_b.forces;
     if (cmd.closed_loop) {
       if (forces_finite(cmd.output.block_b.forces)) row.forces = cmd.output.block_b.forces;
       if (cmd.output.accel_cmd_world_mps2.allFinite()) row.accel_cmd_world_mps2 = cmd.output.accel_cmd_world_mps2;
@@ -129,19 +124,16 @@ RunResult run_loop(const Scene& scene, Plant& plant, ObstacleSensor& sensor, Com
         row.block_b_feasible_forces = cmd.output.block_b_feasible.forces;
     }
     row.rolling_speed_mps = rolling_speed_from_velocity(scene.robot, state.steer_rad, state.body_velocity_mps());
-    row.clearance_m = footprint_clearance_m(footprint, state.position_m, state.heading_rad, scene.obstacles);
-    row.sensed = nearest(points);
+    const std::optional<ObstacleClearance> nearest_obstacle =
+        nearest_obstacle_clearance(footprint, state.position_m, state.heading_rad, scene.obstacles);
+    if (nearest_obstacle) row.clearance_m = nearest_obstacle->clearance_m;
+    if (const SensedPoint* p = nearest_point(points)) row.sensed = *p;
 
     // Outcome checks on the state at t, in order of precedence.
     const double distance_to_goal_m = (state.position_m - scene.goal_position_m).norm();
     if (row.clearance_m && *row.clearance_m <= 0.0) {
-      std::size_t which = 0;
-      for (std::size_t i = 0; i < scene.obstacles.size(); ++i)
-        if (footprint_clearance_m(footprint, state.position_m, state.heading_rad, scene.obstacles[i]) <=
-            footprint_clearance_m(footprint, state.position_m, state.heading_rad, scene.obstacles[which]))
-          which = i;
-      end(Outcome::Collided, "the body footprint touched obstacles[" + std::to_string(which) + "] at t = " + num(t) +
-                                 " s");
+      end(Outcome::Collided, "the body footprint touched obstacles[" + std::to_string(nearest_obstacle->index) +
+                                 "] at t = " + num(t) + " s");
     } else if (distance_to_goal_m <= scene.goal_tolerance_m) {
       summary.reach_time_s = t;
       end(Outcome::Reached, std::nullopt);
@@ -160,7 +152,7 @@ RunResult run_loop(const Scene& scene, Plant& plant, ObstacleSensor& sensor, Com
 
     StepReport report;
     try {
-      report = plant.advance(cmd.output, dt);
+      report = plant.advance(act, dt, cmd.resolved());
     } catch (const NumericalFault& e) {
       result.rows.push_back(std::move(row));
       end(Outcome::Diverged, "in the period from t = " + num(t) + " s: " + e.what());
@@ -174,9 +166,8 @@ RunResult run_loop(const Scene& scene, Plant& plant, ObstacleSensor& sensor, Com
     }
     row.drive_torque_Nm = report.applied_drive_torque_Nm;
     if (report.forces) row.forces = *report.forces;
-    // A missing cell rather than NaN; the report's map is moved, not copied.
-    row.extras = std::move(report.extras);
-    std::erase_if(row.extras, [](const auto& entry) { return !std::isfinite(entry.second); });
+    row.contact = report.contact;
+    row.energy = report.energy;
     summary.max_abs_drive_torque_Nm = std::max(summary.max_abs_drive_torque_Nm, std::abs(row.drive_torque_Nm));
     result.rows.push_back(std::move(row));
   }
@@ -244,21 +235,6 @@ RunResult run_open_loop(const Scene& scene, Plant& plant, ObstacleSensor& sensor
   return run_loop(scene, plant, sensor, command, schedule_ends_first ? schedule.end_time_s() : scene.duration_s,
                   schedule_ends_first ? "the command schedule ends at its last row" : "the scene's duration_s ends the run",
                   options);
-}
-
-void write_run_dir(const std::string& dir, const Scene& scene, const RunResult& result,
-                   const nlohmann::json& settings, bool with_trajectory) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw std::runtime_error("cannot create the output directory " + dir + ": " + ec.message());
-  const fs::path d(dir);
-  if (with_trajectory) write_file_atomically((d / "trajectory.csv").string(), trajectory_csv(result.rows));
-  write_file_atomically((d / "scene.toml").string(), scene_to_toml(scene));
-  // summary.json last: its presence says the run directory is complete.
-  const nlohmann::json summary =
-      summary_json(scene, result.summary, settings, check_expectations(scene.expect, result.summary));
-  write_file_atomically((d / "summary.json").string(), summary.dump(2) + "\n");
 }
 
 }  // namespace trike

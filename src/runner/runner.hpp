@@ -16,17 +16,15 @@
 // A NumericalFault from the plant ends the run as "diverged" with its reason;
 // the rows stay those with finite states.
 
-#include <map>
-#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "controller/thesis_controller.hpp"
+#include "model/obstacle_sensor.hpp"
+#include "model/plant.hpp"
 #include "runner/command_file.hpp"
-#include "runner/obstacle_sensor.hpp"
 #include "runner/outcome.hpp"
-#include "runner/plant.hpp"
 #include "runner/plant_factory.hpp"
 #include "scene/scene.hpp"
 
@@ -42,7 +40,12 @@ struct RunRecord {
   std::optional<Vec2> accel_cmd_world_mps2;   // controller's resolved acceleration (A_T, A_Q); none open loop
   std::optional<double> clearance_m;          // footprint to nearest obstacle surface; none without obstacles
   std::optional<SensedPoint> sensed;          // nearest sensed obstacle point, if any
-  std::map<std::string, double> extras;       // StepReport::extras of the plant
+  // The plant's typed outputs for the period (StepReport); none on the last
+  // row and when the plant does not report them. The recorder chooses the
+  // columns (recording/trajectory_csv.hpp).
+  std::optional<ContactOutputs> contact;
+  std::optional<EnergyAudit> energy;
+  WheelForces block_b_forces;  // the controller's Block B F, G at this row (zero open loop)
   // The command's split at the measured state (model/feasible_accel.hpp):
   double rolling_speed_mps = 0.0;               // u of the measured velocity (every row)
   std::optional<Vec2> accel_feasible_world_mps2;  // feasible part of accel_cmd; none open loop
@@ -90,18 +93,11 @@ struct RunOptions {
 RunResult run_closed_loop(const Scene& scene, Plant& plant, ObstacleSensor& sensor, ThesisController& controller,
                           const RunOptions& options = {});
 
-// Open loop: each period the ControlOutput carries only the schedule's
-// actuation (all other fields default). The run ends at the scene's duration
+// Open loop: each period the plant gets only the schedule's actuation (no
+// ResolvedCommand); the rows carry no controller quantities. The run ends at the scene's duration
 // or the schedule's last row, whichever is earlier ("timeout"), or earlier on
 // collided, reached, trapped or diverged as in the closed loop.
 RunResult run_open_loop(const Scene& scene, Plant& plant, ObstacleSensor& sensor, const CommandSchedule& schedule,
                         const RunOptions& options = {});
-
-// Writes DIR/trajectory.csv (unless `with_trajectory` is false),
-// DIR/summary.json and DIR/scene.toml (each to a temporary file in DIR, then
-// renamed), creating DIR if needed. `settings` becomes summary.json's
-// "settings". Throws std::runtime_error on I/O failure.
-void write_run_dir(const std::string& dir, const Scene& scene, const RunResult& result,
-                   const nlohmann::json& settings, bool with_trajectory = true);
 
 }  // namespace trike

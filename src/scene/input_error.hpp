@@ -1,16 +1,5 @@
 #pragma once
-// An error in user input (scene, sweep, command file, CLI option). The CLI
-// prints what() and exits with status 2. The message names the file, the
-// line (and column where known) and the key.
+// InputError is declared at the bottom (the plants validate their settings
+// with it); the scene and command-line layers include it from here.
 
-#include <stdexcept>
-#include <string>
-
-namespace trike {
-
-class InputError : public std::runtime_error {
- public:
-  explicit InputError(const std::string& message) : std::runtime_error(message) {}
-};
-
-}  // namespace trike
+#include "model/input_error.hpp"

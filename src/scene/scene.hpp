@@ -6,43 +6,18 @@
 #include <string>
 #include <vector>
 
+#include "bullet_world/bullet_settings.hpp"
 #include "controller/control_law.hpp"
 #include "controller/impedance.hpp"
 #include "controller/repulsion.hpp"
-#include "controller/steering_servo.hpp"
+#include "model/exact_plant_options.hpp"
+#include "model/obstacle.hpp"
 #include "model/planar_state.hpp"
+#include "model/steering_servo.hpp"
+#include "model/thesis_plant_options.hpp"
 #include "model/tricycle_params.hpp"
 
 namespace trike {
-
-struct Obstacle {
-  Vec2 center_m = Vec2::Zero();  // world frame
-  double radius_m = 1.0;
-  double height_m = 0.5;         // used by Bullet and the renderer
-};
-
-// Options of the thesis loop plant (src/model/thesis_plant.hpp).
-enum class ThesisPositionIntegration {
-  World,        // integrate the world-frame velocity (consistent with the text; default)
-  LiteralBody,  // TRAJ.C as printed: accumulate body-frame x, y, rotate by the current heading
-};
-struct ThesisLoopOptions {
-  ThesisPositionIntegration position = ThesisPositionIntegration::World;
-};
-
-struct ExactPlantOptions {
-  double substep_s = 0.001;  // RK4 step inside each control period
-};
-
-enum class WheelShape { Sphere, Cylinder };
-struct BulletSettings {
-  double physics_step_s = 0.001;
-  int solver_iterations = 50;
-  double friction = 1.0;           // Coulomb coefficient, wheels on ground
-  WheelShape wheel_shape = WheelShape::Sphere;
-  double cm_height_m = 0.15;       // frame CM above the ground
-  double obstacle_height_m = 0.5;  // default for obstacles without height_m
-};
 
 enum class SensorKind { Exact, Raycast };
 struct SensorSettings {
@@ -85,9 +60,10 @@ struct Scene {
   std::vector<Obstacle> obstacles;
   TricycleParams robot;
 
-  ThesisLoopOptions thesis;
-  ExactPlantOptions exact;
-  BulletSettings bullet;
+  // Each plant's options, declared beside the plant.
+  ThesisLoopOptions thesis;  // [thesis]
+  ExactPlantOptions exact;   // [exact]
+  BulletSettings bullet;     // [bullet]
   SensorSettings sensor;
 
   Expectations expect;

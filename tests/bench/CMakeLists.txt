@@ -8,7 +8,7 @@ target_link_libraries(trike_bench_model PRIVATE trike_controller benchmark::benc
 # MuJoCo step of the exported MJCF beside Bullet's (skipped, saying why,
 # when MuJoCo was not found).
 add_executable(trike_bench_bullet bullet_bench.cpp)
-target_link_libraries(trike_bench_bullet PRIVATE trike_bullet trike_runner benchmark::benchmark trike_warnings)
+target_link_libraries(trike_bench_bullet PRIVATE trike_bullet trike_runner trike_recording benchmark::benchmark trike_warnings)
 if(TARGET trike_mujoco_support)
   target_link_libraries(trike_bench_bullet PRIVATE trike_mujoco_support)
   target_compile_definitions(trike_bench_bullet PRIVATE TRIKE_HAVE_MUJOCO=1)

@@ -18,9 +18,12 @@
 
 #include "runner/plant_factory.hpp"
 #include "bullet_world/bullet_plant.hpp"
+#include "runner/plant_registry.hpp"
+#include "scene/scene.hpp"
 #include "bullet_world/extruded_polygon.hpp"
 #include "bullet_world/range_ring.hpp"
 #include "controller/thesis_controller.hpp"
+#include "../controller_drive.hpp"
 #ifdef TRIKE_HAVE_MUJOCO
 #include "export/mjcf_export.hpp"
 #include "mujoco_tricycle.hpp"
@@ -55,14 +58,14 @@ Scene bench_scene() {
 const std::vector<Actuation>& recorded_commands() {
   static const std::vector<Actuation> commands = [] {
     const Scene scene = bench_scene();
-    BulletPlant plant(scene);
+    BulletPlant plant(bullet_plant_setup(scene));
     auto ring = make_raycast_sensor(scene);
     ThesisController controller = make_controller(scene);
     std::vector<Actuation> out;
     for (int k = 0; k < kPeriodsPerRun; ++k) {
       const PlanarState s = plant.state();
       const ControlOutput c = controller.update(s, ring->sense(s));
-      plant.advance(c, kControlPeriod_s);
+      advance_with(plant, c, kControlPeriod_s);
       out.push_back(c.actuation);
     }
     return out;
@@ -85,7 +88,7 @@ void BM_BulletBareStep(benchmark::State& state) {
     const long long in_run = step % steps_per_run;
     if (in_run == 0) {
       state.PauseTiming();
-      plant = std::make_unique<BulletPlant>(scene);
+      plant = std::make_unique<BulletPlant>(bullet_plant_setup(scene));
       state.ResumeTiming();
     }
     const size_t period = static_cast<size_t>(in_run / substeps);
@@ -166,14 +169,14 @@ void BM_BulletClosedLoop(benchmark::State& state) {
   for (auto _ : state) {
     if (periods % kPeriodsPerRun == 0) {
       state.PauseTiming();
-      plant = std::make_unique<BulletPlant>(scene);
+      plant = std::make_unique<BulletPlant>(bullet_plant_setup(scene));
       controller.reset();
       state.ResumeTiming();
     }
     const PlanarState s = plant->state();
     const auto points = ring->sense(s);
     const ControlOutput out = controller.update(s, points);
-    benchmark::DoNotOptimize(plant->advance(out, kControlPeriod_s));
+    benchmark::DoNotOptimize(advance_with(*plant, out, kControlPeriod_s));
     ++periods;
   }
   state.counters["us_per_physics_step"] = benchmark::Counter(
@@ -186,7 +189,7 @@ BENCHMARK(BM_BulletClosedLoop);
 template <class MakeCaster>
 void ray_bench(benchmark::State& state, MakeCaster make) {
   const Scene scene = bench_scene();
-  BulletPlant plant(scene);
+  BulletPlant plant(bullet_plant_setup(scene));
   const auto caster = make(scene, plant);
   const Eigen::Vector3d origin(3.0, 3.0, scene.bullet.cm_height_m);
   int k = 0, hits = 0;

@@ -6,6 +6,7 @@
 #include <memory>
 #include "controller/thesis_controller.hpp"
 #include "model/thesis_plant.hpp"
+#include "../controller_drive.hpp"
 
 #include <cmath>
 
@@ -30,7 +31,7 @@ void BM_ExactPlantAdvance(benchmark::State& state, SteeringMode mode) {
   ExactPlant plant(TricycleParams{}, servo, ExactPlantOptions{}, Vec2(0.0, 0.0), 0.0);
   double t = 0.0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(plant.advance(command(t), 0.01));
+    benchmark::DoNotOptimize(advance_with(plant, command(t), 0.01));
     t += 0.01;
     if (t > 50.0) {  // keep the speed bounded over long benchmark runs
       state.PauseTiming();
@@ -97,7 +98,7 @@ void BM_ThesisLoopStep(benchmark::State& state) {
   int step = 0;
   for (auto _ : state) {
     const ControlOutput u = controller.update(plant->state(), no_obstacles);
-    benchmark::DoNotOptimize(plant->advance(u, 0.01));
+    benchmark::DoNotOptimize(advance_with(*plant, u, 0.01));
     if (++step == 6000) {  // 60 s: restart before the robot settles at D
       state.PauseTiming();
       plant = std::make_unique<ThesisPlant>(p, servo, ThesisLoopOptions{}, Vec2(1.0, 1.0), 0.0);

@@ -13,7 +13,7 @@
 #include <string>
 
 #include "model/planar_state.hpp"
-#include "controller/steering_servo.hpp"
+#include "model/steering_servo.hpp"
 
 namespace trike {
 

@@ -7,8 +7,11 @@
 #include <stdexcept>
 
 #include "bullet_world/bullet_plant.hpp"
+#include "runner/plant_registry.hpp"
+#include "scene/scene.hpp"
 #include "mujoco_tricycle.hpp"
 #include "runner/plant_factory.hpp"
+#include "../controller_drive.hpp"
 
 namespace trike {
 namespace {
@@ -85,13 +88,13 @@ RollingRun run_rolling_check(const std::string& plant, const Scene& scene, const
     run.final_state = mj.state();
     run.cm_height_change_m = mj.frame_height_m() - z0;
   } else if (plant == "bullet") {
-    BulletPlant bullet(scene);
+    BulletPlant bullet(bullet_plant_setup(scene));
     run.total_mass_kg = bullet.tricycle().total_mass_kg();
     const double z0 = bullet.tricycle().cm_position_m().z();
     for (int k = 0; k < periods; ++k) {
       ControlOutput c;
       c.actuation = commands.at(k * dt);
-      bullet.advance(c, dt);
+      advance_with(bullet, c, dt);
       if (k + 1 == second_row_period) run.speed_at_second_row_mps = bullet.state().velocity_mps.norm();
       for (int w = 0; w < 3; ++w) track_slip(bullet.tricycle().contact_slip_mps(w), k + 1 == periods);
     }
@@ -103,7 +106,7 @@ RollingRun run_rolling_check(const std::string& plant, const Scene& scene, const
     for (int k = 0; k < periods; ++k) {
       ControlOutput c;
       c.actuation = commands.at(k * dt);
-      exact->advance(c, dt);
+      advance_with(*exact, c, dt);
       if (k + 1 == second_row_period) run.speed_at_second_row_mps = exact->state().velocity_mps.norm();
     }
     run.final_state = exact->state();

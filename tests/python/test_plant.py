@@ -42,11 +42,13 @@ def test_own_controller_open_loop():
     assert v[199] == pytest.approx(2 * v[99], rel=1e-9)
 
 
-def test_bullet_step_reports_extras():
+def test_bullet_step_reports_contact():
     scene = trike.Scene.from_toml(MINIMAL_SCENE)
     p = trike.Plant(scene, "bullet")
     report = p.advance(0.2, 0.1)
-    assert "slip_lat1_mps" in report.extras and report.forces is not None
+    assert report.forces is not None and report.contact is not None and report.energy is None
+    # The wheels carry the weight: every normal force is positive.
+    assert all(n > 0 for n in report.contact.normal_force_N)
 
 
 @pytest.mark.parametrize("plant", ["thesis", "exact", "bullet"])

@@ -8,6 +8,7 @@
 //            with b_s = 5 sqrt(k_s J_w1) as in TRAJ.C (damping ratio 2.5).
 
 #include <cmath>
+#include <numbers>
 
 namespace trike {
 
@@ -25,6 +26,23 @@ struct SteeringServoParams {
   double torque_Nm(double steer_cmd_rad, double steer_rad, double steer_rate_radps, double steer_inertia_kgm2) const {
     return stiffness_Nm_per_rad * (steer_cmd_rad - steer_rad) - damping_Nms_per_rad(steer_inertia_kgm2) * steer_rate_radps;
   }
+};
+
+// The ideal servo's set point over one control period: a linear ramp from the
+// previous set point to the new command, taken the short way round (a command
+// 2 pi away is the same wheel direction; Block A's atan2 jumps by 2 pi where
+// the velocity points straight back, ERRATA L10). The exact plant prescribes
+// delta(t) along it; the Bullet plant's joint motor tracks it step by step.
+struct IdealSteerRamp {
+  double from_rad = 0.0;
+  double to_rad = 0.0;  // from_rad + the short-way difference to the command
+
+  static IdealSteerRamp toward(double from_rad, double steer_cmd_rad) {
+    return {from_rad, from_rad + std::remainder(steer_cmd_rad - from_rad, 2.0 * std::numbers::pi)};
+  }
+  double rate_radps(double dt_s) const { return (to_rad - from_rad) / dt_s; }
+  // The set point after `step` of `steps` equal sub-steps of the period.
+  double at_step(int step, int steps) const { return from_rad + (to_rad - from_rad) * step / steps; }
 };
 
 }  // namespace trike

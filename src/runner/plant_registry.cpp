@@ -1,0 +1,115 @@
+#include "runner/plant_registry.hpp"
+
+#include <numbers>
+
+#include "bullet_world/bullet_plant.hpp"
+#include "model/exact_plant.hpp"
+#include "model/thesis_plant.hpp"
+
+namespace trike {
+
+namespace {
+
+double start_heading_rad(const Scene& scene) { return scene.start_heading_deg * std::numbers::pi / 180.0; }
+
+std::string scene_context(const Scene& scene) {
+  return scene.source_path.empty() ? std::string("scene ") + scene.name : scene.source_path;
+}
+
+PlantDescriptor thesis_descriptor() {
+  PlantDescriptor d;
+  d.name = "thesis";
+  d.make = [](const Scene& s) -> std::unique_ptr<Plant> {
+    return std::make_unique<ThesisPlant>(s.robot, s.steering, s.thesis, s.start_position_m, start_heading_rad(s));
+  };
+  d.settings_json = [](const Scene& s) {
+    return nlohmann::json{{"position_integration",
+                           s.thesis.position == ThesisPositionIntegration::World ? "world" : "literal_body"}};
+  };
+  d.toml_table = [](const Scene& s) {
+    return TomlTable{
+        {"position_integration", s.thesis.position == ThesisPositionIntegration::World ? "world" : "literal_body"}};
+  };
+  // Measured on the thesis scenes with their recording: 5 us per control period.
+  d.relative_cost_per_period = 1.0;
+  d.plot_color_rgb = 0x1F77B4;  // matplotlib's tab10 blue
+  d.runs_every_law = false;
+  return d;
+}
+
+PlantDescriptor exact_descriptor() {
+  PlantDescriptor d;
+  d.name = "exact";
+  d.make = [](const Scene& s) -> std::unique_ptr<Plant> {
+    return std::make_unique<ExactPlant>(s.robot, s.steering, s.exact, s.start_position_m, start_heading_rad(s));
+  };
+  d.settings_json = [](const Scene& s) {
+    const ReferenceDynamicsOptions dyn;  // what make builds
+    return nlohmann::json{{"substep_s", s.exact.substep_s},
+                          {"steer_inertia_coupled", dyn.steer_inertia_coupled},
+                          {"rear_wheel_yaw_inertia_kgm2", dyn.rear_wheel_yaw_inertia_kgm2},
+                          {"rear_lateral_split",
+                           dyn.rear_split == RearLateralSplit::EqualReaction ? "equal_reaction" : "equal_friction"},
+                          {"ideal_steering", "linear ramp between commands"}};
+  };
+  d.toml_table = [](const Scene& s) { return TomlTable{{"substep_s", s.exact.substep_s}}; };
+  d.relative_cost_per_period = 2.0;  // 11 us per control period
+  d.plot_color_rgb = 0xFF7F0E;       // tab10 orange
+  return d;
+}
+
+PlantDescriptor bullet_descriptor() {
+  PlantDescriptor d;
+  d.name = "bullet";
+  d.make = [](const Scene& s) -> std::unique_ptr<Plant> { return std::make_unique<BulletPlant>(bullet_plant_setup(s)); };
+  d.settings_json = [](const Scene& s) {
+    nlohmann::json j = {{"physics_step_s", s.bullet.physics_step_s},
+                        {"solver_iterations", s.bullet.solver_iterations},
+                        {"friction", s.bullet.friction},
+                        {"wheel_shape", s.bullet.wheel_shape == WheelShape::Sphere ? "sphere" : "cylinder"},
+                        {"cm_height_m", s.bullet.cm_height_m},
+                        {"obstacle_height_m", s.bullet.obstacle_height_m}};
+    j.update(bullet_settings_json(s.robot, s.steering, s.bullet));
+    return j;
+  };
+  d.toml_table = [](const Scene& s) {
+    return TomlTable{{"physics_step_s", s.bullet.physics_step_s},
+                     {"solver_iterations", static_cast<long long>(s.bullet.solver_iterations)},
+                     {"friction", s.bullet.friction},
+                     {"wheel_shape", s.bullet.wheel_shape == WheelShape::Sphere ? "sphere" : "cylinder"},
+                     {"cm_height_m", s.bullet.cm_height_m},
+                     {"obstacle_height_m", s.bullet.obstacle_height_m}};
+  };
+  d.relative_cost_per_period = 40.0;  // about 200 us per control period
+  d.plot_color_rgb = 0x2CA02C;        // tab10 green
+  return d;
+}
+
+}  // namespace
+
+BulletPlantSetup bullet_plant_setup(const Scene& s) {
+  BulletPlantSetup setup;
+  setup.robot = s.robot;
+  setup.servo = s.steering;
+  setup.settings = s.bullet;
+  setup.obstacles = s.obstacles;
+  setup.start_position_m = s.start_position_m;
+  setup.start_heading_rad = start_heading_rad(s);
+  setup.control_period_s = s.control_period_s;
+  setup.context = scene_context(s);
+  return setup;
+}
+
+const std::vector<PlantDescriptor>& plant_registry() {
+  // PLANTS: one line per plant, in the order they are listed and run.
+  static const std::vector<PlantDescriptor> registry = {thesis_descriptor(), exact_descriptor(), bullet_descriptor()};
+  return registry;
+}
+
+const PlantDescriptor* find_plant_descriptor(const std::string& name) {
+  for (const PlantDescriptor& d : plant_registry())
+    if (d.name == name) return &d;
+  return nullptr;
+}
+
+}  // namespace trike
