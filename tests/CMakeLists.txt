@@ -47,6 +47,16 @@ target_compile_definitions(output_safety_test PRIVATE TRIKE_EXECUTABLE="$<TARGET
 add_dependencies(output_safety_test trike)
 trike_add_test(numerical_fault_test SOURCES numerical_fault_test.cpp LIBS trike_recording trike_runner)
 trike_add_test(thesis_scenes_test SOURCES thesis_scenes_test.cpp LIBS trike_recording trike_runner trike_scene)
+# Every registered plant through one contract (advances, finite, typed
+# outputs, bit-identical after reset, its scene table read back).
+trike_add_test(plant_contract_test SOURCES plant_contract_test.cpp LIBS trike_recording trike_runner trike_scene)
+
+# The layering (ARCHITECTURE.md): no include runs from a lower layer to a
+# higher one; the checker first proves itself on planted trees.
+find_package(Python3 COMPONENTS Interpreter QUIET)
+add_test(NAME layering_check
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_layers.py --self-test --root ${PROJECT_SOURCE_DIR})
+
 trike_add_test(export_test SOURCES export_test.cpp LIBS trike_export trike_bullet trike_runner trike_scene)
 
 # Every scene exported by the binary and read by an independent reader:
