@@ -106,7 +106,7 @@ TEST_F(Compare, MetricsAgreeWithTheTrajectoriesItWrote) {
   EXPECT_NEAR(pair.at("position_rms_m").get<double>(), std::sqrt(sum_sq / n), 1e-9);
   EXPECT_NEAR(pair.at("position_max_m").get<double>(), max_d, 1e-9);
 
-  // Bullet's maximum lateral slip, from the extras columns.
+  // Bullet's maximum lateral slip, from the contact slip columns.
   double max_slip = 0.0;
   for (const char* c : {"slip_lat1_mps", "slip_lat2_mps", "slip_lat3_mps"})
     for (double v : bullet.at(c))

@@ -24,8 +24,7 @@ LAYERS = [
     ["runner"],                           # closed/open-loop runs, outcomes, the plant registry
     ["recording"],                        # trajectory.csv, summary.json, scene.toml, run directories
     ["render", "batch", "export"],        # videos and plots, sweeps, URDF/MJCF export
-    ["cli"],                              # the trike command
-    ["python"],                           # the Python bindings
+    ["cli", "python"],                    # the trike command and, beside it, the Python module
 ]
 
 # Where each directory lives: src/<dir> unless listed here.
