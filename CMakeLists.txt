@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.20)
+cmake_minimum_required(VERSION 3.21)  # PROJECT_IS_TOP_LEVEL
 project(trike VERSION 0.1 LANGUAGES CXX C)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -12,8 +12,15 @@ string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_RELWITHDEBINFO "${CMAKE_CXX_FLAGS_R
 
 option(TRIKE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TRIKE_WERROR "Treat warnings as errors" OFF)
-option(TRIKE_BUILD_TESTS "Build the test suite" ON)
-option(TRIKE_BUILD_BENCHMARKS "Build the Google Benchmarks" ON)
+# Tests and benchmarks are built when trike is the top-level project, not
+# when another project embeds it with add_subdirectory.
+option(TRIKE_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
+option(TRIKE_BUILD_BENCHMARKS "Build the Google Benchmarks" ${PROJECT_IS_TOP_LEVEL})
+# Without Bullet: no trike::bullet, no "bullet" plant and no raycast sensor.
+# Without rendering: no trike::render and no trike executable (its render and
+# compare commands draw). Both OFF, the model and controller need Eigen alone.
+option(TRIKE_WITH_BULLET "Build the Bullet plant (trike::bullet; Bullet via pkg-config)" ON)
+option(TRIKE_WITH_RENDER "Build the renderer (trike::render; OSMesa, libpng, stb) and the trike executable" ON)
 option(TRIKE_FUZZ "Build the libFuzzer harnesses in tests/fuzz (clang only; tools/fuzz.sh)" OFF)
 
 find_package(PkgConfig REQUIRED)
@@ -22,10 +29,14 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
-pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-pkg_check_modules(EGL IMPORTED_TARGET egl)
-find_package(PNG REQUIRED)
+if(TRIKE_WITH_BULLET)
+  pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+endif()
+if(TRIKE_WITH_RENDER)
+  pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+  pkg_check_modules(EGL IMPORTED_TARGET egl)
+  find_package(PNG REQUIRED)
+endif()
 
 # The Python module (python/, `import trike`): built when pybind11 and a
 # Python 3 with its development files are found (AUTO), or forced ON/OFF.
@@ -33,7 +44,10 @@ find_package(PNG REQUIRED)
 set(TRIKE_PYTHON AUTO CACHE STRING "Build the Python module: AUTO (when pybind11 is found), ON or OFF")
 set_property(CACHE TRIKE_PYTHON PROPERTY STRINGS AUTO ON OFF)
 set(TRIKE_PYTHON_ENABLED OFF)
-if((TRIKE_SANITIZE OR TRIKE_FUZZ) AND TRIKE_PYTHON STREQUAL "AUTO")
+if(NOT (TRIKE_WITH_BULLET AND TRIKE_WITH_RENDER))
+  # Its tests run the trike executable, and its compare defaults to the Bullet plant.
+  message(STATUS "Python module not built without Bullet or rendering")
+elseif((TRIKE_SANITIZE OR TRIKE_FUZZ) AND TRIKE_PYTHON STREQUAL "AUTO")
   # A sanitized extension cannot be loaded by an interpreter built without the sanitizers.
   message(STATUS "Python module not built in a sanitizer or fuzzing build (TRIKE_PYTHON=AUTO)")
 elseif(NOT TRIKE_PYTHON STREQUAL "OFF")
@@ -85,17 +99,25 @@ if(TRIKE_FUZZ)
   endif()
 endif()
 
+include(cmake/TrikePackage.cmake)
 add_subdirectory(src/model)
 add_subdirectory(src/geometry)
 add_subdirectory(controller)
 add_subdirectory(src/scene)
 add_subdirectory(src/recording)
-add_subdirectory(bullet_world)
-add_subdirectory(src/render)
+if(TRIKE_WITH_BULLET)
+  add_subdirectory(bullet_world)
+endif()
+if(TRIKE_WITH_RENDER)
+  add_subdirectory(src/render)
+endif()
 add_subdirectory(src/runner)
 add_subdirectory(src/batch)
 add_subdirectory(src/export)
-add_subdirectory(src/cli)
+if(TRIKE_WITH_RENDER)
+  add_subdirectory(src/cli)
+endif()
+trike_write_package_config()
 if(TRIKE_PYTHON_ENABLED)
   add_subdirectory(python)
 endif()

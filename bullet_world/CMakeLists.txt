@@ -6,7 +6,7 @@ add_library(trike_bullet
   bullet_plant.cpp
   range_ring.cpp
 )
-target_include_directories(trike_bullet PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
+trike_package_library(trike_bullet bullet)
 target_link_libraries(trike_bullet
   PUBLIC trike_model trike_geometry trike_controller PkgConfig::BULLET nlohmann_json::nlohmann_json
-  PRIVATE trike_warnings)
+  PRIVATE $<BUILD_INTERFACE:trike_warnings>)

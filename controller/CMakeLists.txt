@@ -3,5 +3,5 @@ add_library(trike_controller
   repulsion.cpp
   thesis_controller.cpp
 )
-target_include_directories(trike_controller PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
-target_link_libraries(trike_controller PUBLIC trike_model PRIVATE trike_warnings)
+trike_package_library(trike_controller controller)
+target_link_libraries(trike_controller PUBLIC trike_model PRIVATE $<BUILD_INTERFACE:trike_warnings>)

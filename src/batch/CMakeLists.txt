@@ -7,6 +7,6 @@ add_library(trike_batch
   batch_runner.cpp
   bounds.cpp
 )
-target_include_directories(trike_batch PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
+trike_package_library(trike_batch batch)
 target_link_libraries(trike_batch PUBLIC trike_runner nlohmann_json::nlohmann_json Threads::Threads
-                                  PRIVATE PkgConfig::TOMLPP trike_warnings)
+                                  PRIVATE PkgConfig::TOMLPP $<BUILD_INTERFACE:trike_warnings>)

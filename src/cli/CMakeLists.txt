@@ -12,3 +12,4 @@ add_executable(trike
 )
 target_include_directories(trike PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(trike PRIVATE trike_runner trike_batch trike_render trike_export CLI11::CLI11 nlohmann_json::nlohmann_json trike_warnings)
+install(TARGETS trike RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

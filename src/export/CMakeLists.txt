@@ -6,5 +6,5 @@ add_library(trike_export
   urdf_export.cpp
   mjcf_export.cpp
 )
-target_include_directories(trike_export PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
-target_link_libraries(trike_export PUBLIC trike_scene PRIVATE trike_recording trike_warnings)
+trike_package_library(trike_export export)
+target_link_libraries(trike_export PUBLIC trike_scene PRIVATE trike_recording $<BUILD_INTERFACE:trike_warnings>)

@@ -7,5 +7,5 @@ add_library(trike_model
   feasible_accel.cpp
   exact_plant.cpp
 )
-target_include_directories(trike_model PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
-target_link_libraries(trike_model PUBLIC Eigen3::Eigen PRIVATE trike_warnings)
+trike_package_library(trike_model model)
+target_link_libraries(trike_model PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:trike_warnings>)

@@ -8,5 +8,5 @@ add_library(trike_recording
   scene_toml.cpp
   trajectory_table.cpp
 )
-target_include_directories(trike_recording PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
-target_link_libraries(trike_recording PUBLIC trike_scene trike_controller nlohmann_json::nlohmann_json PRIVATE trike_warnings)
+trike_package_library(trike_recording recording)
+target_link_libraries(trike_recording PUBLIC trike_scene trike_controller nlohmann_json::nlohmann_json PRIVATE $<BUILD_INTERFACE:trike_warnings>)

@@ -15,10 +15,10 @@ add_library(trike_render
   video_writer.cpp
   renderer.cpp
 )
-target_include_directories(trike_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
+trike_package_library(trike_render render)
 target_link_libraries(trike_render
   PUBLIC Eigen3::Eigen
-  PRIVATE PkgConfig::OSMESA PkgConfig::STB PNG::PNG nlohmann_json::nlohmann_json Threads::Threads trike_warnings)
+  PRIVATE PkgConfig::OSMESA PkgConfig::STB PNG::PNG nlohmann_json::nlohmann_json Threads::Threads $<BUILD_INTERFACE:trike_warnings>)
 if(EGL_FOUND)
   target_sources(trike_render PRIVATE egl_context.cpp)
   target_compile_definitions(trike_render PUBLIC TRIKE_HAVE_EGL=1)

@@ -9,7 +9,12 @@ add_library(trike_runner
   plant_factory.cpp
   compare.cpp
 )
-target_include_directories(trike_runner PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
+trike_package_library(trike_runner runner)
 target_link_libraries(trike_runner
-  PUBLIC trike_controller trike_model trike_geometry trike_scene trike_recording nlohmann_json::nlohmann_json trike_bullet
-  PRIVATE trike_warnings)
+  PUBLIC trike_controller trike_model trike_geometry trike_scene trike_recording nlohmann_json::nlohmann_json
+  PRIVATE $<BUILD_INTERFACE:trike_warnings>)
+if(TRIKE_WITH_BULLET)
+  # plant_factory.cpp registers the "bullet" plant and the raycast sensor.
+  target_link_libraries(trike_runner PUBLIC trike_bullet)
+  target_compile_definitions(trike_runner PRIVATE TRIKE_HAVE_BULLET=1)
+endif()

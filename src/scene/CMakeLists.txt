@@ -2,5 +2,5 @@
 add_library(trike_scene
   scene_loader.cpp
 )
-target_include_directories(trike_scene PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
-target_link_libraries(trike_scene PUBLIC trike_model PRIVATE PkgConfig::TOMLPP trike_warnings)
+trike_package_library(trike_scene scene)
+target_link_libraries(trike_scene PUBLIC trike_model PRIVATE PkgConfig::TOMLPP $<BUILD_INTERFACE:trike_warnings>)
