@@ -9,8 +9,10 @@
 #include "runner/exact_sensor.hpp"
 #include "scene/input_error.hpp"
 // PLANT HEADERS: each plant area adds its include here.
+#if TRIKE_HAVE_BULLET  // TRIKE_WITH_BULLET
 #include "bullet_world/bullet_plant.hpp"
 #include "bullet_world/range_ring.hpp"
+#endif
 
 namespace trike {
 
@@ -26,7 +28,11 @@ std::string joined_plant_names() {
 
 const std::vector<std::string>& plant_names() {
   // PLANT NAMES: each plant area adds its name here ("exact", "bullet").
-  static const std::vector<std::string> names = {"thesis", "exact", "bullet"};
+  static const std::vector<std::string> names = {"thesis", "exact",
+#if TRIKE_HAVE_BULLET
+                                                 "bullet"
+#endif
+  };
   return names;
 }
 
@@ -39,7 +45,9 @@ std::unique_ptr<Plant> make_plant(const std::string& name, const Scene& scene) {
     return std::make_unique<ExactPlant>(scene.robot, scene.steering, scene.exact, scene.start_position_m,
                                         heading_rad(scene));
   // PLANT "bullet": the Bullet area adds its branch here.
+#if TRIKE_HAVE_BULLET
   if (name == "bullet") return std::make_unique<BulletPlant>(scene);
+#endif
   throw InputError("--plant: unknown plant '" + name + "' (valid: " + joined_plant_names() + ")");
 }
 
@@ -49,7 +57,11 @@ std::unique_ptr<ObstacleSensor> make_sensor(const Scene& scene) {
       return std::make_unique<ExactSensor>(scene.obstacles, scene.sensor.range_m);
     case SensorKind::Raycast:
       // SENSOR "raycast": the Bullet area adds its branch here.
+#if TRIKE_HAVE_BULLET
       return make_raycast_sensor(scene);
+#else
+      break;
+#endif
   }
   throw InputError((scene.source_path.empty() ? std::string("scene") : scene.source_path) +
                    ": sensor.kind: the raycast sensor is not available in this build (valid: exact)");
@@ -111,8 +123,10 @@ nlohmann::json plant_settings_json(const std::string& name, const Scene& scene) 
                    {"obstacle_height_m", scene.bullet.obstacle_height_m}};
   }
   // PLANT SETTINGS: a plant area adds further settings of its plant here.
+#if TRIKE_HAVE_BULLET
   if (name == "bullet") j["bullet"].update(bullet_settings_json(scene));
   if (scene.sensor.kind == SensorKind::Raycast) j["sensor"].update(raycast_sensor_settings_json(scene));
+#endif
   return j;
 }
 
