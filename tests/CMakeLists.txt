@@ -15,22 +15,43 @@ endfunction()
 
 # One line per test executable, grouped by area.
 trike_add_test(model_test SOURCES model_test.cpp LIBS trike_model)
-trike_add_test(geometry_test SOURCES geometry_test.cpp LIBS trike_geometry PkgConfig::BULLET)
 trike_add_test(controller_test SOURCES controller_test.cpp LIBS trike_controller)
 trike_add_test(force_rescaling_test SOURCES force_rescaling_test.cpp LIBS trike_controller)
 trike_add_test(thesis_loop_test SOURCES thesis_loop_test.cpp LIBS trike_controller)
-
-trike_add_test(bullet_test SOURCES bullet_test.cpp LIBS trike_bullet)
-trike_add_test(bullet_ray_test SOURCES bullet_ray_test.cpp LIBS trike_bullet)
-trike_add_test(bullet_shapes_test SOURCES bullet_shapes_test.cpp LIBS trike_bullet)
 trike_add_test(reference_dynamics_test SOURCES reference_dynamics_test.cpp LIBS trike_model)
 trike_add_test(feasible_accel_test SOURCES feasible_accel_test.cpp LIBS trike_model)
 trike_add_test(exact_plant_test SOURCES exact_plant_test.cpp LIBS trike_controller)
+trike_add_test(scene_test SOURCES scene_test.cpp LIBS trike_scene trike_recording)
+trike_add_test(runner_test SOURCES runner_test.cpp LIBS trike_runner)
+
+# The installed package consumed by tests/downstream (a separate CMake
+# project): cmake --install into a temporary prefix, find_package(trike
+# COMPONENTS model controller), the thesis controller on the exact plant in
+# the consumer's own loop, checked against `trike run` when the executable
+# is built.
+if(TARGET trike)
+  set(trike_downstream_reference $<TARGET_FILE:trike>)
+else()
+  set(trike_downstream_reference "")
+endif()
+add_test(NAME downstream_consumer
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/downstream/check.sh ${PROJECT_BINARY_DIR} "${trike_downstream_reference}")
+set_tests_properties(downstream_consumer PROPERTIES TIMEOUT 300)
+
+# Everything below needs Bullet, the renderer or the trike executable.
+if(NOT (TRIKE_WITH_BULLET AND TRIKE_WITH_RENDER))
+  message(STATUS "TRIKE_WITH_BULLET or TRIKE_WITH_RENDER is OFF: only the model, controller, scene, runner and "
+                 "downstream tests are built")
+  return()
+endif()
+
+trike_add_test(geometry_test SOURCES geometry_test.cpp LIBS trike_geometry PkgConfig::BULLET)
+trike_add_test(bullet_test SOURCES bullet_test.cpp LIBS trike_bullet)
+trike_add_test(bullet_ray_test SOURCES bullet_ray_test.cpp LIBS trike_bullet)
+trike_add_test(bullet_shapes_test SOURCES bullet_shapes_test.cpp LIBS trike_bullet)
 trike_add_test(bullet_block_b_test SOURCES bullet_block_b_test.cpp LIBS trike_bullet)
 trike_add_test(bullet_replay_test SOURCES bullet_replay_test.cpp LIBS trike_runner trike_scene)
 trike_add_test(render_test SOURCES render_test.cpp LIBS trike_render nlohmann_json::nlohmann_json)
-trike_add_test(scene_test SOURCES scene_test.cpp LIBS trike_scene trike_recording)
-trike_add_test(runner_test SOURCES runner_test.cpp LIBS trike_runner)
 trike_add_test(cli_test SOURCES cli_test.cpp LIBS trike_runner)
 target_compile_definitions(cli_test PRIVATE TRIKE_EXECUTABLE="$<TARGET_FILE:trike>")
 add_dependencies(cli_test trike)

@@ -4,7 +4,8 @@
 #   tools/test.sh --sanitize  the same under AddressSanitizer + UndefinedBehaviorSanitizer
 #   Without --sanitize it also runs the model, geometry, controller and scene tests under the
 #   sanitizers (TRIKE_CORE_SANITIZE=0 skips) and each libFuzzer harness for TRIKE_FUZZ_SECONDS
-#   (default 20; 0 skips).
+#   (default 20; 0 skips), and builds without Bullet and rendering, installs that build and
+#   builds the tests/downstream consumer against it (TRIKE_MINIMAL_BUILD=0 skips).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -13,7 +14,7 @@ sanitize=0
 for arg in "$@"; do
   case "$arg" in
     --sanitize) sanitize=1 ;;
-    -h|--help) sed -n '2,7p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
     *) echo "test.sh: unknown option '$arg' (try --help)" >&2; exit 2 ;;
   esac
 done
@@ -55,6 +56,22 @@ if [ "$sanitize" = 0 ] && [ "${TRIKE_CORE_SANITIZE:-1}" != 0 ]; then
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
       "$san_build/tests/$t" --gtest_brief=1
   done
+fi
+
+# The package as a user who wants only the model and the controller builds
+# it: TRIKE_WITH_BULLET=OFF, TRIKE_WITH_RENDER=OFF, Eigen the consumer's only
+# dependency. Its tests, then the installed package's consumer checked
+# against the full build's `trike run` (the full build's own consumer test
+# ran in ctest above). Its build shares ccache with the full one: under half
+# a minute when warm, a few minutes on 2 cores when cold.
+if [ "$sanitize" = 0 ] && [ "${TRIKE_MINIMAL_BUILD:-1}" != 0 ]; then
+  echo "== without Bullet and rendering: build, tests, and the installed package's downstream consumer"
+  min_build="$root/build-minimal"
+  cmake -S "$root" -B "$min_build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTRIKE_WITH_BULLET=OFF \
+        -DTRIKE_WITH_RENDER=OFF >/dev/null
+  cmake --build "$min_build" -j "${TRIKE_JOBS:-$(nproc)}"
+  ctest --test-dir "$min_build" --output-on-failure -j "$(nproc)"
+  bash tests/downstream/check.sh "$min_build" "$TRIKE_BUILD_DIR/src/cli/trike"
 fi
 
 if [ "$sanitize" = 0 ] && [ "${TRIKE_FUZZ_SECONDS:-20}" != 0 ]; then
