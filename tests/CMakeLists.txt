@@ -34,9 +34,14 @@ if(TARGET trike)
 else()
   set(trike_downstream_reference "")
 endif()
-add_test(NAME downstream_consumer
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/downstream/check.sh ${PROJECT_BINARY_DIR} "${trike_downstream_reference}")
-set_tests_properties(downstream_consumer PROPERTIES TIMEOUT 300)
+# Not in a sanitizer or fuzzing build: instrumented libraries need an
+# instrumented consumer, and the plain build checks the package.
+if(NOT TRIKE_SANITIZE AND NOT TRIKE_FUZZ_ENABLED)
+  add_test(NAME downstream_consumer
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/downstream/check.sh ${PROJECT_BINARY_DIR}
+                   "${trike_downstream_reference}")
+  set_tests_properties(downstream_consumer PROPERTIES TIMEOUT 300)
+endif()
 
 # Everything below needs Bullet, the renderer or the trike executable.
 if(NOT (TRIKE_WITH_BULLET AND TRIKE_WITH_RENDER))
