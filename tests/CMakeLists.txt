@@ -46,7 +46,7 @@ endif()
 # Everything below needs Bullet, the renderer or the trike executable.
 if(NOT (TRIKE_WITH_BULLET AND TRIKE_WITH_RENDER))
   message(STATUS "TRIKE_WITH_BULLET or TRIKE_WITH_RENDER is OFF: only the model, controller, scene, runner and "
-                 "downstream tests are built")
+                 "downstream tests are built, and no benchmarks")
   return()
 endif()
 
