@@ -28,11 +28,11 @@ std::string joined_plant_names() {
 
 const std::vector<std::string>& plant_names() {
   // PLANT NAMES: each plant area adds its name here ("exact", "bullet").
-  static const std::vector<std::string> names = {"thesis", "exact",
 #if TRIKE_HAVE_BULLET
-                                                 "bullet"
+  static const std::vector<std::string> names = {"thesis", "exact", "bullet"};
+#else
+  static const std::vector<std::string> names = {"thesis", "exact"};
 #endif
-  };
   return names;
 }
 

@@ -17,20 +17,20 @@ int main() {
   using namespace trike;
 
   // scenes/fig5_1a.toml; everything it does not set is trike's default.
-  const TricycleParams robot;                           // Appendix D's tricycle
-  const Vec2 start_m(1.0, 1.0);                         // I
+  const TricycleParams robot;    // Appendix D's tricycle
+  const Vec2 start_m(1.0, 1.0);  // I
   const double start_heading_rad = 0.0;
-  const Vec2 goal_m(10.0, 10.0);                        // D
+  const Vec2 goal_m(10.0, 10.0);  // D
   const double goal_tolerance_m = 0.1;
-  const double control_period_s = 0.01;                 // dt_c
+  const double control_period_s = 0.01;  // dt_c
   const double duration_s = 200.0;
 
   SteeringServoParams steering;
-  steering.mode = SteeringMode::Ideal;                  // delta = delta_r
-  steering.stiffness_Nm_per_rad = 0.5;                  // k_s
+  steering.mode = SteeringMode::Ideal;  // delta = delta_r
+  steering.stiffness_Nm_per_rad = 0.5;  // k_s
 
   ControllerParams params;
-  params.attraction.stiffness_N_per_m = 1.5;            // K
+  params.attraction.stiffness_N_per_m = 1.5;                // K
   params.attraction.damping_Ns_per_m = 10.954451150103322;  // B = 2 sqrt(K m), m = 20 kg
   params.goal_m = goal_m;
   params.control_period_s = control_period_s;
