@@ -28,7 +28,7 @@ trike_add_test(runner_test SOURCES runner_test.cpp LIBS trike_runner)
 # project): cmake --install into a temporary prefix, find_package(trike
 # COMPONENTS model controller), the thesis controller on the exact plant in
 # the consumer's own loop, checked against `trike run` when the executable
-# is built.
+# is built; then every installed component linked into one program.
 if(TARGET trike)
   set(trike_downstream_reference $<TARGET_FILE:trike>)
 else()

@@ -3,7 +3,8 @@
 #   check.sh BUILD_DIR [TRIKE]
 # installs BUILD_DIR into a temporary prefix, configures and builds this
 # directory against it (find_package(trike COMPONENTS model controller)),
-# runs the consumer's Fig. 5.1a loop on the exact plant, and, given the trike
+# runs the consumer's Fig. 5.1a loop on the exact plant, builds and runs a
+# second program linking every installed component, and, given the trike
 # executable TRIKE, compares its numbers with `trike run scenes/fig5_1a.toml
 # --plant exact`. Without TRIKE (a build without rendering has none) the
 # consumer's own check of its reach time against the regression window stands.
@@ -38,6 +39,15 @@ cmake --build "$tmp/build" -j "${TRIKE_JOBS:-2}" >"$tmp/build.log" || { cat "$tm
 
 "$tmp/build/fig5_1a_exact_loop" >"$tmp/consumer.txt"
 cat "$tmp/consumer.txt"
+
+# Every installed component, linked into one program, which checks that the
+# loop's hand-written setup is scenes/fig5_1a.toml.
+cmake -S "$here" -B "$tmp/build-every" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_PREFIX_PATH="$tmp/prefix" \
+      -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF -DTRIKE_DOWNSTREAM_EVERY_COMPONENT=ON >"$tmp/configure-every.log" ||
+  { cat "$tmp/configure-every.log"; exit 1; }
+cmake --build "$tmp/build-every" -j "${TRIKE_JOBS:-2}" --target fig5_1a_scene_check >"$tmp/build-every.log" ||
+  { cat "$tmp/build-every.log"; exit 1; }
+"$tmp/build-every/fig5_1a_scene_check" "$root/scenes/fig5_1a.toml"
 [ -n "$trike" ] || { echo "no trike executable given: the consumer's own window check only"; exit 0; }
 
 "$trike" run "$root/scenes/fig5_1a.toml" --plant exact --out "$tmp/run" >/dev/null
