@@ -18,6 +18,8 @@ set(TRIKE_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/trike"
 # trike::<component> (an ALIAS in this build, an exported target once
 # installed), with the include directories above and the headers of the
 # calling directory installed as include/trike/<that directory's name>/.
+# Every library of trike's is one: the export needs each library another
+# links, and the configure stops, naming it, when one is missing.
 function(trike_package_library target component)
   add_library(trike::${component} ALIAS ${target})
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${component})
@@ -26,8 +28,14 @@ function(trike_package_library target component)
   # top-level "controller/..." and "bullet_world/..." areas, and
   # <build>/include/trike/<area>, a link to the area, for <trike/...> in a
   # project that embeds trike with add_subdirectory.
-  file(MAKE_DIRECTORY "${PROJECT_BINARY_DIR}/include/trike")
-  file(CREATE_LINK "${CMAKE_CURRENT_SOURCE_DIR}" "${PROJECT_BINARY_DIR}/include/trike/${area}" SYMBOLIC)
+  get_property(areas_done GLOBAL PROPERTY TRIKE_PACKAGE_HEADER_AREAS)
+  if(NOT area IN_LIST areas_done)  # once per directory, however many libraries it holds
+    file(MAKE_DIRECTORY "${PROJECT_BINARY_DIR}/include/trike")
+    file(CREATE_LINK "${CMAKE_CURRENT_SOURCE_DIR}" "${PROJECT_BINARY_DIR}/include/trike/${area}" SYMBOLIC)
+    install(DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/" DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/trike/${area}"
+            FILES_MATCHING PATTERN "*.hpp")
+    set_property(GLOBAL APPEND PROPERTY TRIKE_PACKAGE_HEADER_AREAS ${area})
+  endif()
   target_include_directories(${target} PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
     $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
@@ -36,8 +44,6 @@ function(trike_package_library target component)
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
           LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
           RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-  install(DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/" DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/trike/${area}"
-          FILES_MATCHING PATTERN "*.hpp")
   set_property(GLOBAL APPEND PROPERTY TRIKE_PACKAGE_COMPONENTS ${component})
   set_property(GLOBAL PROPERTY TRIKE_PACKAGE_TARGET_${component} ${target})
 endfunction()
@@ -84,6 +90,9 @@ function(trike_write_package_config)
         endif()
         list(APPEND externals ${item})
         list(APPEND pkg_prefixes ${prefix})
+      elseif(TARGET ${item} AND NOT item MATCHES "::")
+        message(FATAL_ERROR "trike::${c} links ${item}, a library of this build that is not in the package: "
+                            "add trike_package_library(${item} <component>) beside its add_library")
       else()
         message(FATAL_ERROR "trike::${c} links '${item}', which cmake/TrikePackage.cmake does not know how to find "
                             "in a consumer: add it to trikeConfig.cmake.in and to known_externals")
