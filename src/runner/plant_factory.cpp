@@ -3,14 +3,17 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "bullet_world/range_ring.hpp"
 #include "runner/exact_sensor.hpp"
 #include "runner/plant_registry.hpp"
 #include "scene/input_error.hpp"
+#if TRIKE_HAVE_BULLET  // TRIKE_WITH_BULLET
+#include "bullet_world/range_ring.hpp"
+#endif
 
 namespace trike {
 
 namespace {
+#if TRIKE_HAVE_BULLET
 RangeRingSettings range_ring_settings(const Scene& scene) {
   RangeRingSettings s;
   s.rays = scene.sensor.rays;
@@ -20,6 +23,7 @@ RangeRingSettings range_ring_settings(const Scene& scene) {
   s.sensor_height_m = scene.bullet.cm_height_m;
   return s;
 }
+#endif
 
 std::string joined_plant_names() {
   std::string s;
@@ -47,12 +51,17 @@ std::unique_ptr<ObstacleSensor> make_sensor(const Scene& scene) {
     case SensorKind::Exact:
       return std::make_unique<ExactSensor>(scene.obstacles, scene.sensor.range_m);
     case SensorKind::Raycast:
+#if TRIKE_HAVE_BULLET
       return make_raycast_sensor(scene);
+#else
+      break;
+#endif
   }
   throw InputError((scene.source_path.empty() ? std::string("scene") : scene.source_path) +
                    ": sensor.kind: the raycast sensor is not available in this build (valid: exact)");
 }
 
+#if TRIKE_HAVE_BULLET
 std::unique_ptr<ObstacleSensor> make_raycast_sensor(const Scene& scene) {
   return make_raycast_sensor(scene.obstacles, scene.bullet.obstacle_height_m, range_ring_settings(scene));
 }
@@ -60,6 +69,7 @@ std::unique_ptr<ObstacleSensor> make_raycast_sensor(const Scene& scene) {
 nlohmann::json raycast_sensor_settings_json(const Scene& scene) {
   return raycast_sensor_settings_json(range_ring_settings(scene));
 }
+#endif
 
 ThesisController make_controller(const Scene& scene) {
   ControllerParams params;
@@ -96,7 +106,9 @@ nlohmann::json plant_settings_json(const std::string& name, const Scene& scene) 
     j["sensor"]["seed"] = scene.sensor.seed;
   }
   if (const PlantDescriptor* d = find_plant_descriptor(name)) j[name] = d->settings_json(scene);
+#if TRIKE_HAVE_BULLET
   if (scene.sensor.kind == SensorKind::Raycast) j["sensor"].update(raycast_sensor_settings_json(scene));
+#endif
   return j;
 }
 

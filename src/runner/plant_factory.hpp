@@ -26,7 +26,8 @@ std::unique_ptr<ObstacleSensor> make_sensor(const Scene& scene);
 
 // The raycast sensor of the scene for any plant ([sensor] rays, range_m,
 // noise_std_m, seed; the ring sits at bullet.cm_height_m): the exact cylinder
-// caster over the scene's obstacles (bullet_world/range_ring.hpp).
+// caster over the scene's obstacles (bullet_world/range_ring.hpp). Defined
+// in builds with Bullet (TRIKE_WITH_BULLET).
 std::unique_ptr<ObstacleSensor> make_raycast_sensor(const Scene& scene);
 // Its settings for summary.json "settings".
 nlohmann::json raycast_sensor_settings_json(const Scene& scene);

@@ -2,9 +2,11 @@
 
 #include <numbers>
 
-#include "bullet_world/bullet_plant.hpp"
 #include "model/exact_plant.hpp"
 #include "model/thesis_plant.hpp"
+#if TRIKE_HAVE_BULLET  // TRIKE_WITH_BULLET
+#include "bullet_world/bullet_plant.hpp"
+#endif
 
 namespace trike {
 
@@ -32,7 +34,6 @@ PlantDescriptor thesis_descriptor() {
   };
   // Measured on the thesis scenes with their recording: 5 us per control period.
   d.relative_cost_per_period = 1.0;
-  d.plot_color_rgb = 0x1F77B4;  // matplotlib's tab10 blue
   d.runs_every_law = false;
   return d;
 }
@@ -54,10 +55,10 @@ PlantDescriptor exact_descriptor() {
   };
   d.toml_table = [](const Scene& s) { return TomlTable{{"substep_s", s.exact.substep_s}}; };
   d.relative_cost_per_period = 2.0;  // 11 us per control period
-  d.plot_color_rgb = 0xFF7F0E;       // tab10 orange
   return d;
 }
 
+#if TRIKE_HAVE_BULLET
 PlantDescriptor bullet_descriptor() {
   PlantDescriptor d;
   d.name = "bullet";
@@ -81,12 +82,13 @@ PlantDescriptor bullet_descriptor() {
                      {"obstacle_height_m", s.bullet.obstacle_height_m}};
   };
   d.relative_cost_per_period = 40.0;  // about 200 us per control period
-  d.plot_color_rgb = 0x2CA02C;        // tab10 green
   return d;
 }
+#endif
 
 }  // namespace
 
+#if TRIKE_HAVE_BULLET
 BulletPlantSetup bullet_plant_setup(const Scene& s) {
   BulletPlantSetup setup;
   setup.robot = s.robot;
@@ -99,10 +101,15 @@ BulletPlantSetup bullet_plant_setup(const Scene& s) {
   setup.context = scene_context(s);
   return setup;
 }
+#endif
 
 const std::vector<PlantDescriptor>& plant_registry() {
   // PLANTS: one line per plant, in the order they are listed and run.
+#if TRIKE_HAVE_BULLET
   static const std::vector<PlantDescriptor> registry = {thesis_descriptor(), exact_descriptor(), bullet_descriptor()};
+#else
+  static const std::vector<PlantDescriptor> registry = {thesis_descriptor(), exact_descriptor()};
+#endif
   return registry;
 }
 

@@ -2,9 +2,8 @@
 // The plant registry: one descriptor per plant, and everything above the
 // plants that differs between plants goes through it (building a plant from
 // a scene, its settings in summary.json, its [table] of scene.toml, its cost
-// in batch scheduling, its colour in plots). Adding a plant: ARCHITECTURE.md.
+// in batch scheduling). Adding a plant: ARCHITECTURE.md.
 
-#include <cstdint>
 #include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -35,14 +34,13 @@ struct PlantDescriptor {
   // Rough cost of one control period relative to the thesis loop (batch and
   // compare start the costliest runs first; results do not depend on it).
   double relative_cost_per_period = 1.0;
-  std::uint32_t plot_color_rgb = 0x808080;  // its colour in plots and videos (0xRRGGBB)
   // The controller laws it runs: false for the thesis loop, whose plant is
   // the thesis law's own loop (compare --laws runs it with the thesis law only).
   bool runs_every_law = true;
 };
 
 // The Bullet plant's setup from a scene (bullet_world/bullet_plant.hpp): what
-// the registry's "bullet" entry builds.
+// the registry's "bullet" entry builds (builds with Bullet only).
 struct BulletPlantSetup;
 BulletPlantSetup bullet_plant_setup(const Scene& scene);
 
