@@ -181,11 +181,12 @@ std::string test_name(const ::testing::TestParamInfo<std::string>& info) { retur
 INSTANTIATE_TEST_SUITE_P(EveryRegisteredPlant, PlantContract, ::testing::ValuesIn(plant_names()), test_name);
 
 TEST(PlantRegistry, NamesAreUniqueAndFindable) {
-  const std::vector<std::string>& names = plant_names();
-  ASSERT_EQ(names.size(), plant_registry().size());
+  const std::vector<std::string>& names = plant_names();  // the runnable ones
+  ASSERT_LE(names.size(), plant_registry().size());
   for (std::size_t i = 0; i < names.size(); ++i) {
     ASSERT_NE(find_plant_descriptor(names[i]), nullptr);
     EXPECT_EQ(find_plant_descriptor(names[i])->name, names[i]);
+    EXPECT_TRUE(find_plant_descriptor(names[i])->make);
     for (std::size_t j = i + 1; j < names.size(); ++j) EXPECT_NE(names[i], names[j]);
   }
   EXPECT_EQ(find_plant_descriptor("mujoco"), nullptr);

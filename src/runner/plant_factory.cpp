@@ -35,14 +35,15 @@ std::string joined_plant_names() {
 const std::vector<std::string>& plant_names() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> n;
-    for (const PlantDescriptor& d : plant_registry()) n.push_back(d.name);
+    for (const PlantDescriptor& d : plant_registry())
+      if (d.make) n.push_back(d.name);
     return n;
   }();
   return names;
 }
 
 std::unique_ptr<Plant> make_plant(const std::string& name, const Scene& scene) {
-  if (const PlantDescriptor* d = find_plant_descriptor(name)) return d->make(scene);
+  if (const PlantDescriptor* d = find_plant_descriptor(name); d && d->make) return d->make(scene);
   throw InputError("--plant: unknown plant '" + name + "' (valid: " + joined_plant_names() + ")");
 }
 

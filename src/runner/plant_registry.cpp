@@ -58,11 +58,14 @@ PlantDescriptor exact_descriptor() {
   return d;
 }
 
-#if TRIKE_HAVE_BULLET
+// Without Bullet (TRIKE_WITH_BULLET off) the entry stays for its scene table,
+// which scenes may hold in any build, but it builds nothing.
 PlantDescriptor bullet_descriptor() {
   PlantDescriptor d;
   d.name = "bullet";
+#if TRIKE_HAVE_BULLET
   d.make = [](const Scene& s) -> std::unique_ptr<Plant> { return std::make_unique<BulletPlant>(bullet_plant_setup(s)); };
+#endif
   d.settings_json = [](const Scene& s) {
     nlohmann::json j = {{"physics_step_s", s.bullet.physics_step_s},
                         {"solver_iterations", s.bullet.solver_iterations},
@@ -70,7 +73,9 @@ PlantDescriptor bullet_descriptor() {
                         {"wheel_shape", s.bullet.wheel_shape == WheelShape::Sphere ? "sphere" : "cylinder"},
                         {"cm_height_m", s.bullet.cm_height_m},
                         {"obstacle_height_m", s.bullet.obstacle_height_m}};
+#if TRIKE_HAVE_BULLET
     j.update(bullet_settings_json(s.robot, s.steering, s.bullet));
+#endif
     return j;
   };
   d.toml_table = [](const Scene& s) {
@@ -84,7 +89,6 @@ PlantDescriptor bullet_descriptor() {
   d.relative_cost_per_period = 40.0;  // about 200 us per control period
   return d;
 }
-#endif
 
 }  // namespace
 
@@ -105,11 +109,7 @@ BulletPlantSetup bullet_plant_setup(const Scene& s) {
 
 const std::vector<PlantDescriptor>& plant_registry() {
   // PLANTS: one line per plant, in the order they are listed and run.
-#if TRIKE_HAVE_BULLET
   static const std::vector<PlantDescriptor> registry = {thesis_descriptor(), exact_descriptor(), bullet_descriptor()};
-#else
-  static const std::vector<PlantDescriptor> registry = {thesis_descriptor(), exact_descriptor()};
-#endif
   return registry;
 }
 

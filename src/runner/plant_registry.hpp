@@ -24,7 +24,9 @@ using TomlTable = std::vector<std::pair<std::string, TomlScalar>>;  // key = val
 struct PlantDescriptor {
   std::string name;  // --plant NAME, Plant::name(), summary.json "plant", [expect] plant
   // The plant at the scene's start pose. Throws InputError for settings the
-  // plant cannot run with (naming the scene file and key).
+  // plant cannot run with (naming the scene file and key). Empty in a build
+  // without the plant's engine (TRIKE_WITH_BULLET off): the plant is then not
+  // runnable, but its scene table is still read and written.
   std::function<std::unique_ptr<Plant>(const Scene&)> make;
   // The plant's own settings for summary.json "settings" (under `name`).
   std::function<nlohmann::json(const Scene&)> settings_json;
@@ -44,7 +46,8 @@ struct PlantDescriptor {
 struct BulletPlantSetup;
 BulletPlantSetup bullet_plant_setup(const Scene& scene);
 
-// Every registered plant, in registration order (thesis, exact, bullet).
+// Every registered plant, in registration order (thesis, exact, bullet),
+// built or not (plant_names() in plant_factory.hpp lists the runnable ones).
 const std::vector<PlantDescriptor>& plant_registry();
 
 // The descriptor named `name`, or nullptr.
