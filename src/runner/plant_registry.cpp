@@ -38,14 +38,19 @@ PlantDescriptor thesis_descriptor() {
   return d;
 }
 
+// The reference dynamics the exact plant runs: the defaults (no scene key
+// sets them yet); make and settings_json both take them from here.
+ReferenceDynamicsOptions exact_dynamics(const Scene&) { return ReferenceDynamicsOptions{}; }
+
 PlantDescriptor exact_descriptor() {
   PlantDescriptor d;
   d.name = "exact";
   d.make = [](const Scene& s) -> std::unique_ptr<Plant> {
-    return std::make_unique<ExactPlant>(s.robot, s.steering, s.exact, s.start_position_m, start_heading_rad(s));
+    return std::make_unique<ExactPlant>(s.robot, s.steering, s.exact, s.start_position_m, start_heading_rad(s),
+                                        exact_dynamics(s));
   };
   d.settings_json = [](const Scene& s) {
-    const ReferenceDynamicsOptions dyn;  // what make builds
+    const ReferenceDynamicsOptions dyn = exact_dynamics(s);  // what make builds with
     return nlohmann::json{{"substep_s", s.exact.substep_s},
                           {"steer_inertia_coupled", dyn.steer_inertia_coupled},
                           {"rear_wheel_yaw_inertia_kgm2", dyn.rear_wheel_yaw_inertia_kgm2},
