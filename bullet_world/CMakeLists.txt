@@ -2,6 +2,7 @@
 add_library(trike_bullet
   bullet_world.cpp
   extruded_polygon.cpp
+  obstacle_ray_world.cpp
   tricycle_multibody.cpp
   bullet_plant.cpp
   range_ring.cpp

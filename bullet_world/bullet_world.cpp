@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "geometry/obstacle_geometry.hpp"
 #include "model/input_error.hpp"
 
 namespace trike {
@@ -32,11 +33,29 @@ BulletWorld::BulletWorld(const std::vector<Obstacle>& obstacles, const BulletSet
 
   for (size_t i = 0; i < obstacles.size(); ++i) {
     const Obstacle& o = obstacles[i];
-    if (!(o.radius_m > 0.0))
-      throw InputError("obstacles[" + std::to_string(i) + "].radius_m: must be positive");
+    const std::string key = obstacle_key(obstacles, i);
+    if (auto d = geometry::obstacle_defect(o)) throw InputError(key + d->key_suffix + ": " + d->message);
     const double height_m = o.height_m > 0.0 ? o.height_m : settings.obstacle_height_m;
-    if (!(height_m > 0.0))
-      throw InputError("obstacles[" + std::to_string(i) + "].height_m: must be positive");
+    if (!(height_m > 0.0)) throw InputError(key + ".height_m: must be positive");
+    obstacle_heights_m_.push_back(height_m);
+    if (o.shape != ObstacleKind::Circle) {
+      // Boxes, polygons and walls: convex prisms for contact, a triangle mesh
+      // for the range rays (extruded_polygon.hpp), each its own static
+      // object, so rays never meet the prisms and the robot never the mesh.
+      auto extruded = std::make_unique<ExtrudedPolygon>(*geometry::obstacle_polygon(o), height_m);
+      auto body = std::make_unique<btRigidBody>(0.0, nullptr, extruded->contact_shape());
+      body->setFriction(1.0);
+      body->setUserIndex(static_cast<int>(i));
+      world_->addRigidBody(body.get(), collision_group::obstacle, collision_group::obstacle_contact_mask);
+      auto ray_target = std::make_unique<btCollisionObject>();
+      ray_target->setCollisionShape(extruded->ray_shape());
+      ray_target->setUserIndex(static_cast<int>(i));
+      world_->addCollisionObject(ray_target.get(), collision_group::obstacle, collision_group::range_ray);
+      extruded_.push_back(std::move(extruded));
+      ray_targets_.push_back(std::move(ray_target));
+      obstacles_.push_back(std::move(body));
+      continue;
+    }
     auto shape = std::make_unique<btCylinderShapeZ>(btVector3(o.radius_m, o.radius_m, 0.5 * height_m));
     // Bullet keeps the cylinder's outer surface at the half extents whatever
     // its collision margin (the margin only rounds the rim).
@@ -50,12 +69,12 @@ BulletWorld::BulletWorld(const std::vector<Obstacle>& obstacles, const BulletSet
     world_->addRigidBody(body.get(), collision_group::obstacle, collision_group::obstacle_mask);
     obstacle_shapes_.push_back(std::move(shape));
     obstacles_.push_back(std::move(body));
-    obstacle_heights_m_.push_back(height_m);
   }
 }
 
 BulletWorld::~BulletWorld() {
   for (auto& body : obstacles_) world_->removeRigidBody(body.get());
+  for (auto& target : ray_targets_) world_->removeCollisionObject(target.get());
   world_->removeRigidBody(ground_.get());
 }
 

@@ -2,7 +2,9 @@
 // The Bullet world of a scene: a btMultiBodyDynamicsWorld in double precision
 // (bullet-float64 defines BT_USE_DOUBLE_PRECISION), gravity along -z, a static
 // ground plane z = 0 and each scene obstacle as a static vertical cylinder
-// standing on the ground. The tricycle (tricycle_multibody.hpp) is added to it.
+// standing on the ground, or, for boxes, polygons and walls, an extruded
+// polygon (its convex prisms for contact, its triangle mesh for the rays,
+// extruded_polygon.hpp). The tricycle (tricycle_multibody.hpp) is added to it.
 //
 // Collision filter groups keep the three kinds of contact apart: wheels touch
 // the ground and obstacles, the frame touches obstacles only, and range rays
@@ -16,6 +18,7 @@
 #include <vector>
 
 #include "bullet_world/bullet_settings.hpp"
+#include "bullet_world/extruded_polygon.hpp"
 #include "model/obstacle.hpp"
 
 namespace trike {
@@ -30,6 +33,7 @@ constexpr int range_ray = 1 << 10;
 
 constexpr int ground_mask = robot_wheel;
 constexpr int obstacle_mask = robot_wheel | robot_frame | range_ray;
+constexpr int obstacle_contact_mask = robot_wheel | robot_frame;  // a prism compound: the rays see its mesh
 constexpr int robot_wheel_mask = ground | obstacle;
 constexpr int robot_frame_mask = obstacle;
 constexpr int range_ray_mask = obstacle;
@@ -40,7 +44,7 @@ constexpr double kGravity_mps2 = 9.81;  // standard gravity, along -z
 class BulletWorld {
  public:
   // Ground plus the obstacles; an obstacle's height_m <= 0 takes
-  // settings.obstacle_height_m. Throws InputError on a non-positive radius.
+  // settings.obstacle_height_m. Throws InputError on an invalid shape.
   BulletWorld(const std::vector<Obstacle>& obstacles, const BulletSettings& settings);
   ~BulletWorld();
   BulletWorld(const BulletWorld&) = delete;
@@ -71,6 +75,8 @@ class BulletWorld {
   std::unique_ptr<btStaticPlaneShape> ground_shape_;
   std::unique_ptr<btRigidBody> ground_;
   std::vector<std::unique_ptr<btCylinderShapeZ>> obstacle_shapes_;
+  std::vector<std::unique_ptr<ExtrudedPolygon>> extruded_;
+  std::vector<std::unique_ptr<btCollisionObject>> ray_targets_;  // the meshes of extruded_
   std::vector<std::unique_ptr<btRigidBody>> obstacles_;
   std::vector<double> obstacle_heights_m_;
 };

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "bullet_world/obstacle_ray_world.hpp"
 #include "model/input_error.hpp"
 
 namespace trike {
@@ -102,13 +103,13 @@ std::vector<SensedPoint> RangeRing::sense(const PlanarState& state) {
 
 std::unique_ptr<ObstacleSensor> make_raycast_sensor(const std::vector<Obstacle>& obstacles, double default_height_m,
                                                     const RangeRingSettings& settings) {
-  auto caster = std::make_shared<const CylinderRayCaster>(scene_cylinders(obstacles, default_height_m));
+  auto caster = std::make_shared<const ObstacleRayWorld>(obstacles, default_height_m);
   return std::make_unique<RangeRing>(std::move(caster), settings);
 }
 
 nlohmann::json raycast_sensor_settings_json(const RangeRingSettings& s) {
   return {{"kind", "raycast"},
-          {"caster", "exact ray vs vertical cylinder (checked against Bullet rayTest)"},
+          {"caster", "Bullet rayTestSingle per obstacle after a 2-D bounding-box test (cylinders, extruded-outline triangle meshes)"},
           {"rays", s.rays},
           {"range_m", s.range_m},
           {"noise_std_m", s.noise_std_m},

@@ -7,9 +7,11 @@
 // (|M - B| of eq. 4.2, the ray starting at M).
 //
 // Two casters answer the rays:
-//   CylinderRayCaster  exact ray vs vertical finite cylinder (the scene's
-//                      obstacles), closed form; the ring's fast path, and
-//                      the sensor of the analytic plants (make_raycast_sensor).
+//   ObstacleRayWorld   Bullet's rayTestSingle per obstacle after a 2-D
+//                      bounding test, every shape (obstacle_ray_world.hpp);
+//                      the sensor of every plant (make_raycast_sensor).
+//   CylinderRayCaster  exact ray vs vertical finite cylinder, closed form;
+//                      the test oracle of circle scenes.
 //   BulletRayCaster    btCollisionWorld::rayTest against a Bullet world,
 //                      filtered by collision groups to obstacles only (never
 //                      the robot's links or the ground); the engine's own
@@ -111,8 +113,7 @@ class RangeRing : public ObstacleSensor {
   std::vector<std::optional<RayHit>> closest_;  // per obstacle, reused
 };
 
-// The raycast sensor for any plant: the exact cylinder caster over the
-// obstacles only (height_m <= 0 takes default_height_m), posed from
+// The raycast sensor for any plant: ObstacleRayWorld over the obstacles (height_m <= 0 takes default_height_m), posed from
 // PlanarState (the CM position, heading). The scene's version is
 // runner/plant_factory.hpp's make_raycast_sensor.
 std::unique_ptr<ObstacleSensor> make_raycast_sensor(const std::vector<Obstacle>& obstacles, double default_height_m,

@@ -63,6 +63,7 @@ trike_add_test(geometry_test SOURCES geometry_test.cpp LIBS trike_geometry PkgCo
 trike_add_test(bullet_test SOURCES bullet_test.cpp LIBS trike_bullet trike_runner)
 trike_add_test(bullet_ray_test SOURCES bullet_ray_test.cpp LIBS trike_bullet trike_runner)
 trike_add_test(bullet_shapes_test SOURCES bullet_shapes_test.cpp LIBS trike_bullet)
+trike_add_test(obstacle_ray_world_test SOURCES obstacle_ray_world_test.cpp LIBS trike_bullet)
 trike_add_test(bullet_block_b_test SOURCES bullet_block_b_test.cpp LIBS trike_bullet trike_runner)
 trike_add_test(bullet_replay_test SOURCES bullet_replay_test.cpp LIBS trike_recording trike_runner trike_scene)
 trike_add_test(render_test SOURCES render_test.cpp LIBS trike_render nlohmann_json::nlohmann_json)

@@ -72,9 +72,24 @@ Scene two_obstacle_scene() {
   return s;
 }
 
+// The ring's logic on the closed-form caster, so that distances are exact to
+// round-off (Bullet's cylinder casts stop at GJK's 1e-3 m tolerance, tested
+// below).
+std::unique_ptr<ObstacleSensor> cylinder_ring(const Scene& scene) {
+  RangeRingSettings settings;
+  settings.rays = scene.sensor.rays;
+  settings.range_m = scene.sensor.range_m;
+  settings.noise_std_m = scene.sensor.noise_std_m;
+  settings.seed = scene.sensor.seed;
+  settings.sensor_height_m = scene.bullet.cm_height_m;
+  return std::make_unique<RangeRing>(
+      std::make_shared<const CylinderRayCaster>(scene_cylinders(scene.obstacles, scene.bullet.obstacle_height_m)),
+      settings);
+}
+
 TEST(RangeRing, ClosestHitPerObstacleInIndexOrder) {
   const Scene scene = two_obstacle_scene();
-  auto ring = make_raycast_sensor(scene);
+  auto ring = cylinder_ring(scene);
   PlanarState at_origin;
   const auto points = ring->sense(at_origin);
   ASSERT_EQ(points.size(), 2u);
@@ -114,8 +129,8 @@ TEST(RangeRing, NoiseIsSeededAndHasTheStatedSpread) {
   Scene scene = two_obstacle_scene();
   scene.sensor.noise_std_m = 0.05;
   scene.sensor.rays = 1;  // the +x ray only: obstacle 0 at 4 m
-  auto ring_a = make_raycast_sensor(scene);
-  auto ring_b = make_raycast_sensor(scene);
+  auto ring_a = cylinder_ring(scene);
+  auto ring_b = cylinder_ring(scene);
   PlanarState at_origin;
   const int n = 4000;
   double sum = 0.0, sum_sq = 0.0;

@@ -55,10 +55,41 @@ std::string scene_to_toml(const Scene& s) {
   o << "influence_radius_m = " << f(s.repulsion.influence_radius_m) << "\n";
   o << "mode = " << (s.repulsion.mode == RepulsionMode::Nearest ? "\"nearest\"" : "\"sum\"") << "\n";
 
+  // [[obstacles]] in list order, then [[walls]]: the loader reads them back
+  // into the same list (walls last) when the walls come last in it.
   for (const Obstacle& ob : s.obstacles) {
+    if (ob.shape == ObstacleKind::Wall) continue;
     o << "\n[[obstacles]]\n";
-    o << "center_m = " << point(ob.center_m) << "\n";
-    o << "radius_m = " << f(ob.radius_m) << "\n";
+    switch (ob.shape) {
+      case ObstacleKind::Circle:
+        // No shape key: the default, so that circle scenes read as before.
+        o << "center_m = " << point(ob.center_m) << "\n";
+        o << "radius_m = " << f(ob.radius_m) << "\n";
+        break;
+      case ObstacleKind::Box:
+        o << "shape = \"box\"\n";
+        o << "center_m = " << point(ob.center_m) << "\n";
+        o << "size_m = [" << f(ob.length_m) << ", " << f(ob.width_m) << "]\n";
+        o << "yaw_deg = " << f(ob.yaw_deg) << "\n";
+        break;
+      case ObstacleKind::Polygon: {
+        o << "shape = \"polygon\"\n";
+        o << "vertices_m = [";
+        for (std::size_t k = 0; k < ob.vertices_m.size(); ++k) o << (k ? ", " : "") << point(ob.vertices_m[k]);
+        o << "]\n";
+        break;
+      }
+      case ObstacleKind::Wall:
+        break;
+    }
+    o << "height_m = " << f(ob.height_m) << "\n";
+  }
+  for (const Obstacle& ob : s.obstacles) {
+    if (ob.shape != ObstacleKind::Wall) continue;
+    o << "\n[[walls]]\n";
+    o << "from_m = " << point(ob.from_m) << "\n";
+    o << "to_m = " << point(ob.to_m) << "\n";
+    o << "thickness_m = " << f(ob.thickness_m) << "\n";
     o << "height_m = " << f(ob.height_m) << "\n";
   }
 

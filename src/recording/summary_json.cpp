@@ -1,5 +1,7 @@
 #include "recording/summary_json.hpp"
 
+#include "geometry/obstacle_geometry.hpp"
+
 namespace trike {
 
 namespace {
@@ -14,8 +16,18 @@ nlohmann::json range(const Range& r) { return nlohmann::json::array({r.lo, r.hi}
 nlohmann::json summary_json(const Scene& scene, const RunSummary& summary, const nlohmann::json& settings,
                             const std::optional<ExpectationCheck>& expectation) {
   nlohmann::json obstacles = nlohmann::json::array();
-  for (const Obstacle& o : scene.obstacles)
-    obstacles.push_back({{"center_m", point(o.center_m)}, {"radius_m", o.radius_m}, {"height_m", o.height_m}});
+  for (const Obstacle& o : scene.obstacles) {
+    if (o.shape == ObstacleKind::Circle) {
+      obstacles.push_back({{"center_m", point(o.center_m)}, {"radius_m", o.radius_m}, {"height_m", o.height_m}});
+      continue;
+    }
+    // Other shapes by their outline (counter-clockwise), whatever their key.
+    nlohmann::json outline = nlohmann::json::array();
+    const geometry::Polygon polygon = *geometry::obstacle_polygon(o);
+    for (const Vec2& v : polygon.vertices_m) outline.push_back(point(v));
+    const char* kind = o.shape == ObstacleKind::Box ? "box" : (o.shape == ObstacleKind::Polygon ? "polygon" : "wall");
+    obstacles.push_back({{"shape", kind}, {"outline_m", outline}, {"height_m", o.height_m}});
+  }
 
   nlohmann::json j;
   j["plant"] = summary.plant;

@@ -192,6 +192,9 @@ void read_summary(const fs::path& file, RunTrack& track) {
       for (std::size_t i = 0; i < obstacles.size(); ++i) {
         const nlohmann::json& o = obstacles[i];
         const std::string key = "scene.obstacles[" + std::to_string(i) + "]";
+        // Boxes, polygons and walls (written by their outline) are not drawn
+        // yet: the views draw the circles.
+        if (o.is_object() && o.contains("outline_m")) continue;
         if (!o.is_object() || !o.contains("center_m") || !o.contains("radius_m"))
           throw InputError(f + ": key " + key + ": expected an object with center_m and radius_m");
         ObstacleShape ob;

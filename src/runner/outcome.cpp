@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "geometry/obstacle_geometry.hpp"
 #include "runner/runner.hpp"
 
 namespace trike {
@@ -20,8 +21,10 @@ BodyFootprint body_footprint(const TricycleParams& robot) {
 
 double footprint_clearance_m(const BodyFootprint& f, const Vec2& position_m, double heading_rad,
                              const Obstacle& obstacle) {
-  return geometry::footprint_clearance_m(f, position_m, heading_rad,
-                                         geometry::Circle{obstacle.center_m, obstacle.radius_m});
+  if (obstacle.shape == ObstacleKind::Circle)
+    return geometry::footprint_clearance_m(f, position_m, heading_rad,
+                                           geometry::Circle{obstacle.center_m, obstacle.radius_m});
+  return geometry::footprint_clearance_m(f, position_m, heading_rad, *geometry::obstacle_polygon(obstacle));
 }
 
 std::optional<ObstacleClearance> nearest_obstacle_clearance(const BodyFootprint& f, const Vec2& position_m,

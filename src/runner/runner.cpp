@@ -132,8 +132,8 @@ RunResult run_loop(const Scene& scene, Plant& plant, ObstacleSensor& sensor, Com
     // Outcome checks on the state at t, in order of precedence.
     const double distance_to_goal_m = (state.position_m - scene.goal_position_m).norm();
     if (row.clearance_m && *row.clearance_m <= 0.0) {
-      end(Outcome::Collided, "the body footprint touched obstacles[" + std::to_string(nearest_obstacle->index) +
-                                 "] at t = " + num(t) + " s");
+      end(Outcome::Collided, "the body footprint touched " + obstacle_key(scene.obstacles, nearest_obstacle->index) +
+                                 " at t = " + num(t) + " s");
     } else if (distance_to_goal_m <= scene.goal_tolerance_m) {
       summary.reach_time_s = t;
       end(Outcome::Reached, std::nullopt);

@@ -3,4 +3,4 @@ add_library(trike_scene
   scene_loader.cpp
 )
 trike_package_library(trike_scene scene)
-target_link_libraries(trike_scene PUBLIC trike_model PRIVATE PkgConfig::TOMLPP $<BUILD_INTERFACE:trike_warnings>)
+target_link_libraries(trike_scene PUBLIC trike_model PRIVATE trike_geometry PkgConfig::TOMLPP $<BUILD_INTERFACE:trike_warnings>)

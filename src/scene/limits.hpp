@@ -12,7 +12,8 @@ namespace trike {
 // allocated for a run, so a mistyped exponent is bad input, not an
 // out-of-memory crash or a run that never ends.
 inline constexpr long long kMaxControlPeriods = 1'000'000;   // duration_s / control_period_s
-inline constexpr std::size_t kMaxObstacles = 10'000;          // [[obstacles]] entries
+inline constexpr std::size_t kMaxObstacles = 10'000;          // [[obstacles]] and [[walls]] entries
+inline constexpr std::size_t kMaxPolygonVertices = 1'000;     // an obstacle's vertices_m (checked pairwise for crossings)
 inline constexpr long long kMaxSubstepsPerPeriod = 10'000;    // control_period_s / exact.substep_s (bullet.physics_step_s)
 inline constexpr long long kMaxSubsteps = 100'000'000;        // duration_s / exact.substep_s (bullet.physics_step_s)
 inline constexpr int kMaxRays = 3600;                         // sensor.rays

@@ -1,5 +1,7 @@
 #include "scene/scene_loader.hpp"
 
+#include "geometry/obstacle_geometry.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cctype>
@@ -11,6 +13,7 @@
 #include <optional>
 #include <sstream>
 #include <toml++/toml.h>
+
 
 namespace trike {
 
@@ -170,21 +173,66 @@ std::optional<SceneIssue> find_issue(const Scene& s) {
                                   std::to_string(kMaxObstacles));
   for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
     const Obstacle& o = s.obstacles[i];
-    const std::string key = "obstacles[" + std::to_string(i) + "]";
-    if (auto m = bad_point(o.center_m)) return issue(key + ".center_m", *m);
-    if (!positive(o.radius_m)) return issue(key + ".radius_m", "expected a radius > 0, got " + format_number(o.radius_m));
-    if (auto m = too_long(o.radius_m)) return issue(key + ".radius_m", *m);
+    const std::string key = obstacle_key(s.obstacles, i);
+    switch (o.shape) {
+      case ObstacleKind::Circle:
+        if (auto m = bad_point(o.center_m)) return issue(key + ".center_m", *m);
+        if (!positive(o.radius_m))
+          return issue(key + ".radius_m", "expected a radius > 0, got " + format_number(o.radius_m));
+        if (auto m = too_long(o.radius_m)) return issue(key + ".radius_m", *m);
+        break;
+      case ObstacleKind::Box:
+        if (auto m = bad_point(o.center_m)) return issue(key + ".center_m", *m);
+        if (auto m = too_long(std::max(o.length_m, o.width_m))) return issue(key + ".size_m", *m);
+        break;
+      case ObstacleKind::Polygon:
+        for (const Vec2& v : o.vertices_m)
+          if (auto m = bad_point(v)) return issue(key + ".vertices_m", *m);
+        break;
+      case ObstacleKind::Wall:
+        if (auto m = bad_point(o.from_m)) return issue(key + ".from_m", *m);
+        if (auto m = bad_point(o.to_m)) return issue(key + ".to_m", *m);
+        if (auto m = too_long(o.thickness_m)) return issue(key + ".thickness_m", *m);
+        break;
+    }
+    if (auto d = geometry::obstacle_defect(o)) return issue(key + d->key_suffix, d->message);
     if (!positive(o.height_m)) return issue(key + ".height_m", "expected a height > 0, got " + format_number(o.height_m));
     if (auto m = too_long(o.height_m)) return issue(key + ".height_m", *m);
   }
+  // The start: the body footprint at the start pose must be clear of every
+  // shape (touching it is a collision at t = 0). The goal: its point must lie
+  // outside every shape by at least the footprint's half width, or the robot
+  // could not stand there. Circles keep the test they always had (the point
+  // inside the circle), so that no circle scene that loaded before fails now.
+  const geometry::Footprint footprint{-s.robot.rear_axle_to_cm_m - s.robot.rear_wheel_radius_m,
+                                      s.robot.cm_to_front_m() + s.robot.front_wheel_radius_m, s.robot.half_track_m()};
   for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
     const Obstacle& o = s.obstacles[i];
-    const std::string where = "obstacles[" + std::to_string(i) + "] (center " + format_point(o.center_m) +
-                              ", radius " + format_number(o.radius_m) + ")";
-    if ((s.start_position_m - o.center_m).norm() <= o.radius_m)
-      return issue("start.position_m", "the start " + format_point(s.start_position_m) + " lies inside " + where);
-    if ((s.goal_position_m - o.center_m).norm() <= o.radius_m)
-      return issue("goal.position_m", "the goal " + format_point(s.goal_position_m) + " lies inside " + where);
+    if (o.shape == ObstacleKind::Circle) {
+      const std::string where = obstacle_key(s.obstacles, i) + " (center " + format_point(o.center_m) + ", radius " +
+                                format_number(o.radius_m) + ")";
+      if ((s.start_position_m - o.center_m).norm() <= o.radius_m)
+        return issue("start.position_m", "the start " + format_point(s.start_position_m) + " lies inside " + where);
+      if ((s.goal_position_m - o.center_m).norm() <= o.radius_m)
+        return issue("goal.position_m", "the goal " + format_point(s.goal_position_m) + " lies inside " + where);
+      continue;
+    }
+    const geometry::Polygon polygon = *geometry::obstacle_polygon(o);
+    const std::string where = obstacle_key(s.obstacles, i);
+    const double start_clearance_m = geometry::footprint_clearance_m(
+        footprint, s.start_position_m, s.start_heading_deg * std::numbers::pi / 180.0, polygon);
+    if (start_clearance_m <= 0.0)
+      return issue("start.position_m", "the robot's footprint at the start " + format_point(s.start_position_m) +
+                                           " (heading " + format_number(s.start_heading_deg) + " deg) touches " +
+                                           where);
+    const double goal_distance_m = geometry::nearest_surface_point(polygon, s.goal_position_m).signed_distance_m;
+    if (goal_distance_m < footprint.half_width_m)
+      return issue("goal.position_m", "the goal " + format_point(s.goal_position_m) + " lies " +
+                                          (goal_distance_m <= 0.0 ? "inside " + where
+                                                                  : format_number(goal_distance_m) + " m from " +
+                                                                        where + ", closer than the footprint's half "
+                                                                        "width " + format_number(footprint.half_width_m) +
+                                                                        " m"));
   }
 
   const std::vector<std::string> robot_errors = s.robot.validate();
@@ -396,6 +444,31 @@ class SceneReader {
     return Vec2((*p)[0], (*p)[1]);
   }
 
+  // An array of points [[x, y], ...] (at most kMaxPolygonVertices).
+  std::optional<std::vector<Vec2>> points(const toml::table& t, const std::string& path, const std::string& key) {
+    const toml::node* n = t.get(key);
+    if (!n) return std::nullopt;
+    const std::string full = path + "." + key;
+    note(full, n->source());
+    auto a = n->as_array();
+    if (!a) fail(n->source(), full, std::string("expected an array of points [[x, y], ...], got ") + type_name(n->type()));
+    if (a->size() > kMaxPolygonVertices)
+      fail(n->source(), full, "has " + std::to_string(a->size()) + " vertices; the limit is " +
+                                  std::to_string(kMaxPolygonVertices));
+    std::vector<Vec2> out;
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const toml::node& e = *a->get(i);
+      const std::string at = full + "[" + std::to_string(i) + "]";
+      auto q = e.as_array();
+      if (!q || q->size() != 2)
+        fail(e.source(), at, std::string("expected a point [x, y] in metres, got ") +
+                                 (q ? "an array of " + std::to_string(q->size()) + " elements"
+                                    : std::string(type_name(e.type()))));
+      out.emplace_back(number_of(*q->get(0), at + "[0]"), number_of(*q->get(1), at + "[1]"));
+    }
+    return out;
+  }
+
   template <class T>
   T required(std::optional<T> value, const toml::source_region& table_region, const std::string& key,
              const char* what) const {
@@ -417,7 +490,7 @@ Scene read_scene(const toml::table& root, const std::string& file, const std::st
   s.source_path = file;
 
   r.check_keys(root, "", {"name", "description", "simulation", "start", "goal", "controller", "repulsion", "obstacles",
-                          "robot", "expect", "thesis", "exact", "bullet", "sensor"});
+                          "walls", "robot", "expect", "thesis", "exact", "bullet", "sensor"});
   const toml::source_region file_region{};
   s.name = r.required(r.string(root, "", "name"), file_region, "name", "a string naming the scene");
   if (auto d = r.string(root, "", "description")) s.description = *d;
@@ -499,10 +572,63 @@ Scene read_scene(const toml::table& root, const std::string& file, const std::st
       const toml::table* t = e.as_table();
       if (!t) r.fail(e.source(), path, std::string("expected a table, got ") + type_name(e.type()));
       r.note(path, t->source());
-      r.check_keys(*t, path, {"center_m", "radius_m", "height_m"});
       Obstacle o;
-      o.center_m = r.required(r.point(*t, path, "center_m"), t->source(), path + ".center_m", "[x, y]");
-      o.radius_m = r.required(r.number(*t, path, "radius_m"), t->source(), path + ".radius_m", "a radius in metres");
+      if (auto c = r.choice(*t, path, "shape", {"circle", "box", "polygon"}))
+        o.shape = *c == 0 ? ObstacleKind::Circle : (*c == 1 ? ObstacleKind::Box : ObstacleKind::Polygon);
+      switch (o.shape) {
+        case ObstacleKind::Circle:
+          r.check_keys(*t, path, {"shape", "center_m", "radius_m", "height_m"});
+          o.center_m = r.required(r.point(*t, path, "center_m"), t->source(), path + ".center_m", "[x, y]");
+          o.radius_m =
+              r.required(r.number(*t, path, "radius_m"), t->source(), path + ".radius_m", "a radius in metres");
+          break;
+        case ObstacleKind::Box: {
+          r.check_keys(*t, path, {"shape", "center_m", "size_m", "yaw_deg", "height_m"});
+          o.center_m = r.required(r.point(*t, path, "center_m"), t->source(), path + ".center_m", "[x, y]");
+          const auto size = r.required(r.pair(*t, path, "size_m", "[length, width] in metres"), t->source(),
+                                       path + ".size_m", "[length, width] in metres");
+          o.length_m = size[0];
+          o.width_m = size[1];
+          o.yaw_deg = r.number(*t, path, "yaw_deg").value_or(0.0);
+          break;
+        }
+        case ObstacleKind::Polygon:
+          r.check_keys(*t, path, {"shape", "vertices_m", "height_m"});
+          o.vertices_m = r.required(r.points(*t, path, "vertices_m"), t->source(), path + ".vertices_m",
+                                    "[[x, y], ...], at least 3 vertices");
+          break;
+        case ObstacleKind::Wall:
+          break;
+      }
+      o.height_m = r.number(*t, path, "height_m").value_or(s.bullet.obstacle_height_m);
+      s.obstacles.push_back(o);
+    }
+  }
+
+  // [[walls]] after [[obstacles]]: the scene's list holds the walls last
+  // (obstacle_key names them walls[j]).
+  if (const toml::node* n = root.get("walls")) {
+    r.note("walls", n->source());
+    const toml::array* a = n->as_array();
+    if (!a) r.fail(n->source(), "walls", std::string("expected an array of tables [[walls]], got ") +
+                                             type_name(n->type()));
+    if (a->size() + s.obstacles.size() > kMaxObstacles)
+      r.fail(n->source(), "walls", "has " + std::to_string(a->size()) + " entries beside " +
+                                       std::to_string(s.obstacles.size()) + " obstacles; the limit of both is " +
+                                       std::to_string(kMaxObstacles));
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const toml::node& e = *a->get(i);
+      const std::string path = "walls[" + std::to_string(i) + "]";
+      const toml::table* t = e.as_table();
+      if (!t) r.fail(e.source(), path, std::string("expected a table, got ") + type_name(e.type()));
+      r.note(path, t->source());
+      r.check_keys(*t, path, {"from_m", "to_m", "thickness_m", "height_m"});
+      Obstacle o;
+      o.shape = ObstacleKind::Wall;
+      o.from_m = r.required(r.point(*t, path, "from_m"), t->source(), path + ".from_m", "[x, y]");
+      o.to_m = r.required(r.point(*t, path, "to_m"), t->source(), path + ".to_m", "[x, y]");
+      o.thickness_m =
+          r.required(r.number(*t, path, "thickness_m"), t->source(), path + ".thickness_m", "a thickness in metres");
       o.height_m = r.number(*t, path, "height_m").value_or(s.bullet.obstacle_height_m);
       s.obstacles.push_back(o);
     }
