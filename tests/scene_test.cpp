@@ -351,3 +351,72 @@ TEST(SceneToml, NonDefaultValuesRoundTrip) {
 
 }  // namespace
 }  // namespace trike
+
+namespace trike {
+namespace {
+
+const char* kShapesScene = R"(
+name = "shapes"
+start = { position_m = [1.0, 1.0] }
+goal = { position_m = [10.0, 10.0] }
+[[obstacles]]
+center_m = [7.0, 4.0]
+radius_m = 2.0
+[[obstacles]]
+shape = "box"
+center_m = [3.0, 6.0]
+size_m = [2.0, 0.5]
+yaw_deg = 30.0
+height_m = 0.8
+[[obstacles]]
+shape = "polygon"
+vertices_m = [[5.0, 8.0], [5.0, 9.0], [6.0, 9.0], [6.0, 8.5], [5.5, 8.5], [5.5, 8.0]]
+[[walls]]
+from_m = [0.0, 12.0]
+to_m = [12.0, 12.0]
+thickness_m = 0.2
+)";
+
+TEST(SceneShapes, EveryShapeLoadsWithItsKeysAndWallsComeLast) {
+  const Scene s = load_scene_from_string(kShapesScene, "shapes.toml");
+  ASSERT_EQ(s.obstacles.size(), 4u);
+  EXPECT_EQ(s.obstacles[0].shape, ObstacleKind::Circle);
+  EXPECT_EQ(s.obstacles[1].shape, ObstacleKind::Box);
+  EXPECT_EQ(s.obstacles[1].length_m, 2.0);
+  EXPECT_EQ(s.obstacles[1].width_m, 0.5);
+  EXPECT_EQ(s.obstacles[1].yaw_deg, 30.0);
+  EXPECT_EQ(s.obstacles[1].height_m, 0.8);
+  EXPECT_EQ(s.obstacles[2].shape, ObstacleKind::Polygon);
+  EXPECT_EQ(s.obstacles[2].vertices_m.size(), 6u);  // as written (clockwise here)
+  EXPECT_EQ(s.obstacles[2].height_m, s.bullet.obstacle_height_m);
+  EXPECT_EQ(s.obstacles[3].shape, ObstacleKind::Wall);
+  EXPECT_EQ(s.obstacles[3].thickness_m, 0.2);
+  EXPECT_EQ(obstacle_key(s.obstacles, 2), "obstacles[2]");
+  EXPECT_EQ(obstacle_key(s.obstacles, 3), "walls[0]");
+}
+
+TEST(SceneShapes, SceneTomlWritesEveryShapeBackToTheSameValues) {
+  const Scene a = load_scene_from_string(kShapesScene, "shapes.toml");
+  const std::string text = scene_to_toml(a);
+  const Scene b = load_scene_from_string(text, "written.toml");
+  ASSERT_EQ(a.obstacles.size(), b.obstacles.size());
+  for (std::size_t i = 0; i < a.obstacles.size(); ++i) {
+    const Obstacle &x = a.obstacles[i], &y = b.obstacles[i];
+    EXPECT_EQ(x.shape, y.shape) << i;
+    EXPECT_EQ(x.center_m, y.center_m) << i;
+    EXPECT_EQ(x.height_m, y.height_m) << i;
+    EXPECT_EQ(x.length_m, y.length_m) << i;
+    EXPECT_EQ(x.width_m, y.width_m) << i;
+    EXPECT_EQ(x.yaw_deg, y.yaw_deg) << i;
+    EXPECT_EQ(x.vertices_m, y.vertices_m) << i;
+    EXPECT_EQ(x.from_m, y.from_m) << i;
+    EXPECT_EQ(x.to_m, y.to_m) << i;
+    EXPECT_EQ(x.thickness_m, y.thickness_m) << i;
+  }
+  // A circle is written without a shape key, as circle scenes always were.
+  const std::size_t first = text.find("[[obstacles]]");
+  EXPECT_EQ(text.substr(first, text.find("[[obstacles]]", first + 1) - first).find("shape"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace trike
