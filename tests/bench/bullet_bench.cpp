@@ -14,6 +14,7 @@
 #include <cmath>
 #include <memory>
 #include <numbers>
+#include <tuple>
 #include <vector>
 
 #include "runner/plant_factory.hpp"
@@ -21,6 +22,7 @@
 #include "runner/plant_registry.hpp"
 #include "scene/scene.hpp"
 #include "bullet_world/extruded_polygon.hpp"
+#include "bullet_world/obstacle_ray_world.hpp"
 #include "bullet_world/range_ring.hpp"
 #include "controller/thesis_controller.hpp"
 #include "../controller_drive.hpp"
@@ -215,6 +217,48 @@ void BM_RayBulletRayTest(benchmark::State& state) {
   ray_bench(state, [](const Scene&, BulletPlant& plant) { return std::make_unique<BulletRayCaster>(plant.world()); });
 }
 BENCHMARK(BM_RayBulletRayTest);
+
+// The raycast sensor's caster: rayTestSingle per obstacle after a 2-D bound
+// test (bullet_world/obstacle_ray_world.hpp), on the same cylinders.
+void BM_RayObstacleRayWorld(benchmark::State& state) {
+  ray_bench(state, [](const Scene& s, BulletPlant&) {
+    return std::make_unique<ObstacleRayWorld>(s.obstacles, s.bullet.obstacle_height_m);
+  });
+}
+BENCHMARK(BM_RayObstacleRayWorld);
+
+// The same caster on boxes: scenes/worlds/box_field.toml's five boxes (their
+// triangle meshes), rays from the field's middle.
+void BM_RayObstacleRayWorldBoxField(benchmark::State& state) {
+  std::vector<Obstacle> boxes;
+  for (const auto& [c, l, w, yaw] : std::vector<std::tuple<Vec2, double, double, double>>{
+           {Vec2(4.0, 3.0), 2.0, 1.0, 0.0},
+           {Vec2(7.0, 5.0), 1.2, 1.2, 45.0},
+           {Vec2(3.0, 7.0), 3.0, 0.8, 90.0},
+           {Vec2(8.5, 8.0), 2.0, 0.6, -30.0},
+           {Vec2(6.0, 1.5), 1.0, 1.0, 10.0}}) {
+    Obstacle o;
+    o.shape = ObstacleKind::Box;
+    o.center_m = c;
+    o.length_m = l;
+    o.width_m = w;
+    o.yaw_deg = yaw;
+    boxes.push_back(o);
+  }
+  const ObstacleRayWorld caster(boxes, 0.5);
+  const Eigen::Vector3d origin(5.5, 4.0, 0.15);
+  int k = 0, hits = 0;
+  for (auto _ : state) {
+    const double a = (k++ % 24) * (2.0 * std::numbers::pi / 24.0);
+    const auto hit = caster.cast(origin, Eigen::Vector3d(std::cos(a), std::sin(a), 0.0), 6.0);
+    hits += hit.has_value();
+    benchmark::DoNotOptimize(hit);
+  }
+  state.counters["us_per_ray"] = benchmark::Counter(static_cast<double>(state.iterations()) * 1e-6,
+                                                    benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["hit_fraction"] = static_cast<double>(hits) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_RayObstacleRayWorldBoxField);
 
 // The same obstacles as extruded 32-gons (bullet_world/extruded_polygon.hpp)
 // in a collision world of their own: the ray surfaces shapes other than
