@@ -533,3 +533,50 @@ TEST(RunDir, WritesTheThreeFilesAtomicallyWithTheSummaryKeys) {
 
 }  // namespace
 }  // namespace trike
+
+#include "runner/exact_sensor.hpp"
+#include "runner/outcome.hpp"
+
+namespace trike {
+namespace {
+
+// Hand-worked cases of the exact sensor and the clearance on shapes other
+// than circles: a 2 m x 2 m box centred at (3, 0) and a wall along y = 2.
+TEST(ExactSensorShapes, NearestPointOfABoxAndAWallByHand) {
+  Obstacle box;
+  box.shape = ObstacleKind::Box;
+  box.center_m = Vec2(3.0, 0.0);
+  box.length_m = 2.0;
+  box.width_m = 2.0;
+  Obstacle wall;
+  wall.shape = ObstacleKind::Wall;
+  wall.from_m = Vec2(-5.0, 2.0);
+  wall.to_m = Vec2(5.0, 2.0);
+  wall.thickness_m = 0.2;
+  ExactSensor sensor({box, wall}, 6.0);
+  PlanarState at_origin;
+  const auto points = sensor.sense(at_origin);
+  ASSERT_EQ(points.size(), 2u);
+  EXPECT_EQ(points[0].obstacle_index, 0);
+  EXPECT_NEAR(points[0].point_m.x(), 2.0, 1e-12);  // the box's near face x = 3 - 1
+  EXPECT_NEAR(points[0].point_m.y(), 0.0, 1e-12);
+  EXPECT_NEAR(points[0].range_m, 2.0, 1e-12);
+  EXPECT_NEAR(points[1].point_m.y(), 1.9, 1e-12);  // the wall's face y = 2 - 0.1
+  EXPECT_NEAR(points[1].range_m, 1.9, 1e-12);
+  // Inside the box: B = M, range 0, as for a circle.
+  PlanarState inside;
+  inside.position_m = Vec2(3.2, 0.1);
+  const auto in = sensor.sense(inside);
+  ASSERT_FALSE(in.empty());
+  EXPECT_EQ(in[0].range_m, 0.0);
+  EXPECT_EQ(in[0].point_m, inside.position_m);
+  // Clearance: the footprint at the origin, heading 0, reaches x = front_x;
+  // the box's face is at x = 2, so the gap is 2 - front_x.
+  const TricycleParams robot;
+  const BodyFootprint f = body_footprint(robot);
+  EXPECT_NEAR(footprint_clearance_m(f, Vec2(0.0, 0.0), 0.0, box), 2.0 - f.front_x_m, 1e-12);
+  EXPECT_NEAR(footprint_clearance_m(f, Vec2(0.0, 0.0), 0.0, wall), 1.9 - f.half_width_m, 1e-12);
+}
+
+}  // namespace
+}  // namespace trike
