@@ -73,8 +73,9 @@ std::optional<RayHit> ObstacleRayWorld::cast(const Eigen::Vector3d& origin_m, co
     }
     if (t_lo > t_hi) continue;
     const bool within_height = origin_m.z() >= 0.0 && origin_m.z() <= t.height_m;
-    const bool inside = within_height && (t.shape.circle ? (o - t.shape.circle->center_m).norm() <= t.shape.circle->radius_m
-                                                         : geometry::contains(*t.shape.polygon, o));
+    const bool inside =
+        within_height && (t.shape.circle ? (o - t.shape.circle->center_m).norm() <= t.shape.circle->radius_m
+                                         : geometry::contains(*t.shape.polygon, o));
     if (inside) {
       if (!best || best->distance_m > 0.0) best = RayHit{0.0, origin_m, static_cast<int>(i)};
       continue;
@@ -84,7 +85,8 @@ std::optional<RayHit> ObstacleRayWorld::cast(const Eigen::Vector3d& origin_m, co
                                     t.object->getWorldTransform(), result);
     if (!result.hasHit()) continue;
     const double distance_m = result.m_closestHitFraction * max_range_m;
-    if (!best || distance_m < best->distance_m) best = RayHit{distance_m, origin_m + distance_m * dir, static_cast<int>(i)};
+    if (!best || distance_m < best->distance_m)
+      best = RayHit{distance_m, origin_m + distance_m * dir, static_cast<int>(i)};
   }
   return best;
 }

@@ -136,7 +136,8 @@ TEST(ObstacleRayWorld, EveryRingRayMatchesASegmentIntersectionOnBoxesPolygonsAnd
               p.x() + (origin.y() - p.y()) * (q.x() - p.x()) / (q.y() - p.y()) > origin.x())
             ++crossings;
         }
-        const auto t = crossings % 2 ? std::optional<double>(0.0) : first_crossing(v, origin.head<2>(), d.head<2>(), 6.0);
+        const auto t =
+            crossings % 2 ? std::optional<double>(0.0) : first_crossing(v, origin.head<2>(), d.head<2>(), 6.0);
         if (t && (!expected || *t < expected->distance_m)) expected = RayHit{*t, origin + *t * d, static_cast<int>(i)};
       }
       const auto got = world.cast(origin, d, 6.0);

@@ -41,14 +41,10 @@ std::optional<ShapeDefect> obstacle_defect(const Obstacle& o) {
 
 std::optional<Polygon> obstacle_polygon(const Obstacle& o) {
   switch (o.shape) {
-    case ObstacleKind::Circle:
-      return std::nullopt;
-    case ObstacleKind::Box:
-      return box_polygon(o.center_m, o.length_m, o.width_m, o.yaw_deg * std::numbers::pi / 180.0);
-    case ObstacleKind::Polygon:
-      return make_polygon(o.vertices_m);
-    case ObstacleKind::Wall:
-      return wall_polygon(o.from_m, o.to_m, o.thickness_m);
+    case ObstacleKind::Circle: return std::nullopt;
+    case ObstacleKind::Box: return box_polygon(o.center_m, o.length_m, o.width_m, o.yaw_deg * std::numbers::pi / 180.0);
+    case ObstacleKind::Polygon: return make_polygon(o.vertices_m);
+    case ObstacleKind::Wall: return wall_polygon(o.from_m, o.to_m, o.thickness_m);
   }
   return std::nullopt;
 }

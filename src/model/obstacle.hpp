@@ -26,13 +26,13 @@ struct Obstacle {
   double radius_m = 1.0;         // circle
   double height_m = 0.5;         // used by Bullet and the renderer
   ObstacleKind shape = ObstacleKind::Circle;
-  double length_m = 0.0;         // box: size_m[0], along its yaw
-  double width_m = 0.0;          // box: size_m[1]
-  double yaw_deg = 0.0;          // box: counter-clockwise from the world x axis
+  double length_m = 0.0;           // box: size_m[0], along its yaw
+  double width_m = 0.0;            // box: size_m[1]
+  double yaw_deg = 0.0;            // box: counter-clockwise from the world x axis
   std::vector<Vec2> vertices_m{};  // polygon, world frame, as written
-  Vec2 from_m = Vec2::Zero();    // wall centre line, world frame
+  Vec2 from_m = Vec2::Zero();      // wall centre line, world frame
   Vec2 to_m = Vec2::Zero();
-  double thickness_m = 0.0;      // wall
+  double thickness_m = 0.0;  // wall
 };
 
 // The scene key of obstacle i of a list holding the [[obstacles]] entries in
