@@ -5,13 +5,12 @@
 #include <numbers>
 #include <string>
 
+#include "model/angle.hpp"
 #include "model/numerical_fault.hpp"
 #include "scene/input_error.hpp"
 
 namespace trike {
 namespace {
-
-double wrap_pi(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 
 const char* wheel_shape_name(WheelShape s) { return s == WheelShape::Sphere ? "sphere" : "cylinder"; }
 
@@ -127,7 +126,7 @@ PlanarState BulletPlant::state() const {
   s.yaw_rate_radps = tricycle_->angular_velocity_radps().z();
   // The fork joint turns freely (no limit) and may wind past +-pi; delta is
   // reported in (-pi, pi] like the commands.
-  s.steer_rad = wrap_pi(tricycle_->joint_angle_rad(tricycle_link::fork));
+  s.steer_rad = wrap_to_pi(tricycle_->joint_angle_rad(tricycle_link::fork));
   s.steer_rate_radps = tricycle_->joint_rate_radps(tricycle_link::fork);
   for (int w = 0; w < 3; ++w)
     s.wheel_rate_radps[static_cast<size_t>(w)] = tricycle_->joint_rate_radps(tricycle_link::front_wheel + w);
@@ -143,7 +142,7 @@ void BulletPlant::physics_step(const Actuation& actuation, double steer_target_r
     // The error is taken the short way round: delta_r and delta + 2 pi are
     // the same wheel direction (Block A's atan2 jumps at +-pi).
     const double delta = mb.getJointPos(tricycle_link::fork);
-    const double tau_s = servo_.torque_Nm(delta + wrap_pi(actuation.steer_cmd_rad - delta), delta,
+    const double tau_s = servo_.torque_Nm(delta + wrap_to_pi(actuation.steer_cmd_rad - delta), delta,
                                           mb.getJointVel(tricycle_link::fork), params_.J_w1());
     mb.addJointTorque(tricycle_link::fork, tau_s);
   }
@@ -152,7 +151,7 @@ void BulletPlant::physics_step(const Actuation& actuation, double steer_target_r
 
   const Eigen::Matrix3d R = tricycle_->frame_rotation();
   const double raw_heading = std::atan2(R(1, 0), R(0, 0));
-  heading_unwrapped_rad_ += wrap_pi(raw_heading - heading_unwrapped_rad_);
+  heading_unwrapped_rad_ += wrap_to_pi(raw_heading - heading_unwrapped_rad_);
   check_finite();
 }
 
@@ -186,7 +185,7 @@ StepReport BulletPlant::advance(const ControlOutput& control, double dt_s) {
   // The ramp runs the short way round to the command (Block A's atan2 jumps
   // by 2 pi when the command crosses +-pi; the wheel direction does not).
   const double ramp_from_rad = previous_steer_cmd_rad_;
-  const double ramp_to_rad = ramp_from_rad + wrap_pi(control.actuation.steer_cmd_rad - ramp_from_rad);
+  const double ramp_to_rad = ramp_from_rad + wrap_to_pi(control.actuation.steer_cmd_rad - ramp_from_rad);
   for (int k = 0; k < steps; ++k) {
     physics_step(control.actuation, ramp_from_rad + (ramp_to_rad - ramp_from_rad) * (k + 1) / steps);
     const auto contacts = tricycle_->ground_contacts();

@@ -9,9 +9,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "bullet_world/bullet_plant.hpp"
+#include "model/angle.hpp"
 #include "runner/runner.hpp"
 #include "scene/scene_loader.hpp"
 
@@ -33,7 +33,7 @@ TEST(BulletReplay, Fig5_1aExactCommandsOnBulletStayCloseForTenSeconds) {
     const PlanarState b = bullet.state();
     const PlanarState& e = reference.rows[k].state;
     max_position_m = std::max(max_position_m, (b.position_m - e.position_m).norm());
-    max_heading_rad = std::max(max_heading_rad, std::abs(std::remainder(b.heading_rad - e.heading_rad, 2.0 * std::numbers::pi)));
+    max_heading_rad = std::max(max_heading_rad, std::abs(wrap_to_pi(b.heading_rad - e.heading_rad)));
     max_speed_mps = std::max(max_speed_mps, (b.velocity_mps - e.velocity_mps).norm());
     ControlOutput replay;
     replay.actuation = reference.rows[k].command;

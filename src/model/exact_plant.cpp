@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <sstream>
 
+#include "model/angle.hpp"
 #include "model/numerical_fault.hpp"
 
 namespace trike {
@@ -159,7 +159,7 @@ StepReport ExactPlant::advance(const ControlOutput& control, double dt_s) {
   // A's atan2 jumps by 2 pi where the velocity points straight back, and a
   // servo taking the raw difference would swing the wheel round (ERRATA L10).
   const double steer_cmd =
-      dyn_.steer_rad + std::remainder(raw_steer_cmd - dyn_.steer_rad, 2.0 * std::numbers::pi);
+      dyn_.steer_rad + wrap_to_pi(raw_steer_cmd - dyn_.steer_rad);
   // The small slack keeps dt_c = 10 substeps from becoming 11 by round-off.
   const int substeps = std::max(1, static_cast<int>(std::ceil(dt_s / options_.substep_s - 1e-9)));
 

@@ -1,10 +1,10 @@
 #include "model/thesis_plant.hpp"
 
 #include <cmath>
-#include <numbers>
 #include <string>
 
 #include "model/kinematics.hpp"
+#include "model/angle.hpp"
 #include "model/numerical_fault.hpp"
 #include "model/thesis_dynamics.hpp"
 
@@ -42,7 +42,7 @@ ControlOutput ThesisPlant::open_loop_control(const Actuation& actuation, double 
   const double b = robot_.wheelbase_m, c = robot_.rear_axle_to_cm_m;
   // The steering rate the period's change of direction implies (the short way:
   // a command 2 pi away is the same wheel direction).
-  const double d = steer_rad_, d_dot = std::remainder(steer_rad_ - steer_before_rad, 2.0 * std::numbers::pi) / dt;
+  const double d = steer_rad_, d_dot = wrap_to_pi(steer_rad_ - steer_before_rad) / dt;
   const double rolling_speed = robot_.front_wheel_radius_m * u.block_a.omega1_radps;
   const Vec2 e(std::cos(d), (c / b) * std::sin(d)), e_prime(-std::sin(d), (c / b) * std::cos(d));
   const double w = u.block_a.yaw_rate_radps;

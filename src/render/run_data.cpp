@@ -7,9 +7,9 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
-#include <numbers>
 #include <sstream>
 
+#include "model/angle.hpp"
 #include "scene/bounded_input.hpp"
 #include "scene/input_error.hpp"
 #include "scene/limits.hpp"
@@ -37,8 +37,6 @@ std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
   return s;
 }
-
-double wrap_pi(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 
 }  // namespace
 
@@ -121,7 +119,7 @@ RunTrack::Pose RunTrack::pose_at(double time_s) const {
   const double s = (time_s - t_s[i]) / (t_s[i + 1] - t_s[i]);
   Pose p;
   p.position_m = position_m[i] + s * (position_m[i + 1] - position_m[i]);
-  p.heading_rad = heading_rad[i] + s * wrap_pi(heading_rad[i + 1] - heading_rad[i]);
+  p.heading_rad = heading_rad[i] + s * wrap_to_pi(heading_rad[i + 1] - heading_rad[i]);
   p.steer_rad = steer_rad[i] + s * (steer_rad[i + 1] - steer_rad[i]);
   for (int w = 0; w < 3; ++w)
     p.wheel_angle_rad[w] = wheel_angle_rad[i][w] + s * (wheel_angle_rad[i + 1][w] - wheel_angle_rad[i][w]);

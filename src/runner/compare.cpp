@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <numbers>
+
+#include "model/angle.hpp"
 
 namespace trike {
 
@@ -35,7 +36,7 @@ nlohmann::json pair_json(const std::string& a_name, const RunResult& a, const st
     const double d = (ra.state.position_m - rb.state.position_m).norm();
     pos_sq += d * d;
     pos_max = std::max(pos_max, d);
-    const double dh = std::remainder(ra.state.heading_rad - rb.state.heading_rad, 2.0 * std::numbers::pi);
+    const double dh = wrap_to_pi(ra.state.heading_rad - rb.state.heading_rad);
     heading_sq += dh * dh;
     const double dt = ra.drive_torque_Nm - rb.drive_torque_Nm;
     torque_sq += dt * dt;

@@ -2,10 +2,10 @@
 
 #include <cmath>
 #include <filesystem>
-#include <numbers>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "model/angle.hpp"
 #include "model/feasible_accel.hpp"
 #include "model/numerical_fault.hpp"
 #include "recording/scene_toml.hpp"
@@ -190,7 +190,7 @@ RunResult run_loop(const Scene& scene, Plant& plant, ObstacleSensor& sensor, Com
     if (i > 0) {
       summary.path_length_m += (r.state.position_m - result.rows[i - 1].state.position_m).norm();
       summary.heading_turned_rad +=
-          std::abs(std::remainder(r.state.heading_rad - result.rows[i - 1].state.heading_rad, 2.0 * std::numbers::pi));
+          std::abs(wrap_to_pi(r.state.heading_rad - result.rows[i - 1].state.heading_rad));
     }
     const double u = r.rolling_speed_mps;
     if (std::abs(u) > kReversalDeadBand_mps) {

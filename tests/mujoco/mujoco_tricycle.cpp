@@ -3,13 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
-#include <numbers>
 #include <stdexcept>
+
+#include "model/angle.hpp"
 
 namespace trike {
 namespace {
-
-double wrap_pi(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 
 int id_of(const mjModel* m, mjtObj type, const char* name) {
   const int id = mj_name2id(m, type, name);
@@ -82,20 +81,20 @@ void MujocoTricycle::step(double drive_torque_Nm, double steer_target_rad) {
   mj_step(model_, data_);
   // After mj_step, qpos and qvel are the new state; xpos, xmat, cvel still
   // belong to the state before the step. Read the frame from qpos.
-  heading_unwrapped_rad_ += wrap_pi(heading_of(rotation(data_->qpos + free_qpos_ + 3)) - heading_unwrapped_rad_);
+  heading_unwrapped_rad_ += wrap_to_pi(heading_of(rotation(data_->qpos + free_qpos_ + 3)) - heading_unwrapped_rad_);
 }
 
 void MujocoTricycle::advance(const Actuation& actuation, double dt_s) {
   const int steps = std::max(1, static_cast<int>(std::lround(dt_s / physics_step_s())));
   const double from = previous_steer_cmd_rad_;
-  const double to = from + wrap_pi(actuation.steer_cmd_rad - from);
+  const double to = from + wrap_to_pi(actuation.steer_cmd_rad - from);
   for (int k = 0; k < steps; ++k) {
     double target = to;
     if (steering_ == SteeringMode::Ideal) {
       target = from + (to - from) * (k + 1) / steps;
     } else {
       const double delta = data_->qpos[steer_qpos_];
-      target = delta + wrap_pi(actuation.steer_cmd_rad - delta);
+      target = delta + wrap_to_pi(actuation.steer_cmd_rad - delta);
     }
     step(actuation.drive_torque_Nm, target);
   }
@@ -113,7 +112,7 @@ PlanarState MujocoTricycle::state() const {
                                    data_->qvel[free_qvel_ + 5]);
   s.yaw_rate_radps = (R * omega_body).z();
   s.heading_rad = heading_unwrapped_rad_;
-  s.steer_rad = wrap_pi(data_->qpos[steer_qpos_]);
+  s.steer_rad = wrap_to_pi(data_->qpos[steer_qpos_]);
   s.steer_rate_radps = data_->qvel[steer_qvel_];
   for (int w = 0; w < 3; ++w) s.wheel_rate_radps[static_cast<size_t>(w)] = data_->qvel[wheel_qvel_[w]];
   return s;
