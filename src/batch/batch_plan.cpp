@@ -13,6 +13,7 @@
 #include "batch/scene_key.hpp"
 #include "recording/scene_toml.hpp"
 #include "recording/text_format.hpp"
+#include "scene/bounded_input.hpp"
 #include "scene/scene_loader.hpp"
 
 namespace trike::batch {
@@ -38,15 +39,9 @@ std::string where(const std::string& file, const toml::source_region& r) {
 
 toml::table parse_toml_file(const std::string& path, const char* what) {
   // A regular file of bounded size (a device named by mistake is never read).
-  std::error_code ec;
-  const auto status = fs::status(path, ec);
-  if (fs::exists(status) && !fs::is_regular_file(status))
-    throw InputError(path + ": not a regular file (expected a " + std::string(what) + ")");
-  if (const auto bytes = fs::file_size(path, ec); !ec && bytes > kMaxInputFileBytes)
-    throw InputError(path + ": the " + std::string(what) + " is larger than the limit of " +
-                     std::to_string(kMaxInputFileBytes) + " bytes");
+  const std::string text = read_bounded_text_file(path, kMaxInputFileBytes, what);
   try {
-    return toml::parse_file(path);
+    return toml::parse(text, path);
   } catch (const toml::parse_error& e) {
     const auto& b = e.source().begin;
     if (b.line == 0) throw InputError(path + ": cannot read the " + std::string(what) + ": " + std::string(e.description()));

@@ -7,7 +7,9 @@
 #include <toml++/toml.h>
 
 #include "recording/text_format.hpp"
+#include "scene/bounded_input.hpp"
 #include "scene/input_error.hpp"
+#include "scene/limits.hpp"
 #include "scene/scene.hpp"
 
 namespace trike::batch {
@@ -78,9 +80,11 @@ std::string bounds_toml(const std::vector<ResultRow>& rows, const std::string& h
 
 std::vector<std::string> check_bounds(const std::string& bounds_path, const std::vector<ResultRow>& rows) {
   if (!std::ifstream(bounds_path)) throw InputError(bounds_path + ": cannot read the bounds file");
+  // A regular file of bounded size, as every TOML input.
+  const std::string text = read_bounded_text_file(bounds_path, kMaxInputFileBytes, "bounds file");
   toml::table root;
   try {
-    root = toml::parse_file(bounds_path);
+    root = toml::parse(text, bounds_path);
   } catch (const toml::parse_error& e) {
     throw InputError(bounds_path + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
   }

@@ -6,7 +6,9 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <istream>
+#include <sstream>
 #include <string>
 
 #include "scene/input_error.hpp"
@@ -26,6 +28,28 @@ inline void check_regular_file(const std::filesystem::path& path, std::uintmax_t
   if (!ec && bytes > max_bytes)
     throw InputError(path.string() + ": the " + what + " has " + std::to_string(bytes) +
                      " bytes; the limit is " + std::to_string(max_bytes) + " bytes");
+}
+
+// The whole text of an input file read at once (scene, sweep and bounds
+// files, which the TOML parser takes whole): a regular file of at most
+// `max_bytes` bytes. Throws InputError "PATH: not a regular file (expected a
+// WHAT)", "PATH: the WHAT is larger than the limit of N bytes", "PATH: cannot
+// open the WHAT" or "PATH: cannot read the WHAT", `what` naming the file's
+// role ("scene file").
+inline std::string read_bounded_text_file(const std::string& path, std::uintmax_t max_bytes, const std::string& what) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (fs::exists(status) && !fs::is_regular_file(status))
+    throw InputError(path + ": not a regular file (expected a " + what + ")");
+  if (const std::uintmax_t bytes = fs::file_size(path, ec); !ec && bytes > max_bytes)
+    throw InputError(path + ": the " + what + " is larger than the limit of " + std::to_string(max_bytes) + " bytes");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open the " + what);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(path + ": cannot read the " + what);
+  return text.str();
 }
 
 // std::getline with a bound: reads up to '\n' (dropped) or the end of the

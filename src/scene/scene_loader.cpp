@@ -4,13 +4,13 @@
 #include <array>
 #include <cctype>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <map>
 #include <numbers>
 #include <optional>
 #include <sstream>
 #include <toml++/toml.h>
+
+#include "scene/bounded_input.hpp"
 
 namespace trike {
 
@@ -581,19 +581,7 @@ Scene load_scene_from_string(const std::string& toml_text, const std::string& so
 Scene load_scene(const std::string& path) {
   // A regular file of bounded size: a device or a FIFO named by mistake
   // would otherwise be read without end.
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
-    throw InputError(path + ": not a regular file (expected a scene file)");
-  if (const auto bytes = std::filesystem::file_size(path, ec); !ec && bytes > kMaxInputFileBytes)
-    throw InputError(path + ": the scene file is larger than the limit of " + std::to_string(kMaxInputFileBytes) +
-                     " bytes");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the scene file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path + ": cannot read the scene file");
-  return load_scene_from_string(text.str(), path);
+  return load_scene_from_string(read_bounded_text_file(path, kMaxInputFileBytes, "scene file"), path);
 }
 
 void validate_scene(const Scene& scene) {
