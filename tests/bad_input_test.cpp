@@ -5,7 +5,6 @@
 // list to write the table of messages in tests/README.md.
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -17,6 +16,7 @@
 #include <toml++/toml.h>
 #include <vector>
 
+#include "test_util.hpp"
 namespace {
 
 namespace fs = std::filesystem;
@@ -70,18 +70,9 @@ std::vector<BadInput> load_cases() {
   return cases;
 }
 
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using trike::test::read_text;
 
-std::string quoted(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
+std::string quoted(const std::string& s) { return trike::test::shell_quoted(s); }
 
 class BadInputTest : public ::testing::TestWithParam<std::size_t> {
  protected:
@@ -120,16 +111,15 @@ TEST_P(BadInputTest, ExitsTwoWithALocatedMessageAndWritesNothing) {
 
   std::string command = "cd " + quoted(dir.string()) + " && " + quoted(kTrike);
   for (const auto& a : c.args) command += " " + quoted(a);
-  command += " >stdout.txt 2>stderr.txt";
-  const int raw = std::system(command.c_str());
-  const int status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  const std::string err = read_file(dir / "stderr.txt");
+  const trike::test::CommandResult r = trike::test::run_command(command, dir);
+  const int status = r.status;
+  const std::string& err = r.err;
 
   EXPECT_EQ(status, 2) << err;
   for (const auto& piece : c.expect) EXPECT_NE(err.find(piece), std::string::npos) << "missing '" << piece << "' in\n" << err;
   std::error_code ec;  // an `out` through a symlink loop cannot exist
   EXPECT_FALSE(fs::exists(dir / c.out, ec)) << c.out << " was written";
-  EXPECT_EQ(read_file(dir / "stdout.txt"), "") << "bad input printed a result";
+  EXPECT_EQ(r.out, "") << "bad input printed a result";
   fs::remove_all(dir);
 }
 

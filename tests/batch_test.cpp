@@ -3,7 +3,6 @@
 // regression bounds; then the same through the `trike` binary.
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <algorithm>
 #include <chrono>
@@ -22,6 +21,7 @@
 #include "batch/random_obstacles.hpp"
 #include "recording/scene_toml.hpp"
 #include "scene/scene_loader.hpp"
+#include "test_util.hpp"
 
 namespace fs = std::filesystem;
 using namespace trike;
@@ -581,10 +581,7 @@ const fs::path kTrike = fs::path(TRIKE_BINARY_DIR) / "src" / "cli" / "trike";
 
 // Runs trike with `args` (stdout and stderr to files in `dir`); returns the exit status.
 int run_trike(const std::string& args, const fs::path& dir) {
-  const std::string command = "'" + kTrike.string() + "' " + args + " > '" + (dir / "stdout.txt").string() + "' 2> '" +
-                              (dir / "stderr.txt").string() + "'";
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return test::run_command(test::shell_quoted(kTrike.string()) + " " + args, dir).status;
 }
 }  // namespace
 

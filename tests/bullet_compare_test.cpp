@@ -13,20 +13,16 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 #include <vector>
+
+#include "test_util.hpp"
 
 namespace trike {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::read_text;
 
 // trajectory.csv as columns by name (empty cells as NaN).
 std::map<std::string, std::vector<double>> read_csv(const fs::path& p) {
@@ -66,10 +62,7 @@ class Compare : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
 
   int trike(const std::string& args) {
-    const std::string cmd = "'" + std::string(TRIKE_EXECUTABLE) + "' " + args + " >'" + (dir_ / "stdout.txt").string() +
-                            "' 2>'" + (dir_ / "stderr.txt").string() + "'";
-    const int raw = std::system(cmd.c_str());
-    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    return test::run_command(test::shell_quoted(TRIKE_EXECUTABLE) + " " + args, dir_).status;
   }
 
   fs::path dir_, scene_;

@@ -10,10 +10,10 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 #include <vector>
 
 #include "scene/scene_loader.hpp"
+#include "test_util.hpp"
 
 namespace trike {
 namespace {
@@ -23,19 +23,12 @@ namespace fs = std::filesystem;
 const std::string kTrike = TRIKE_EXECUTABLE;
 const std::string kScenes = std::string(TRIKE_SOURCE_DIR) + "/scenes";
 
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
+using Result = test::CommandResult;
 
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::read_text;
 
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
+using test::shell_quoted;
+std::string quoted(const std::string& s) { return shell_quoted(s); }
 
 class Cli : public ::testing::Test {
  protected:
@@ -47,16 +40,7 @@ class Cli : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  Result trike(const std::string& args) {
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string cmd = quoted(kTrike) + " " + args + " >" + quoted(out.string()) + " 2>" + quoted(err.string());
-    const int raw = std::system(cmd.c_str());
-    Result r;
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    r.out = read_file(out);
-    r.err = read_file(err);
-    return r;
-  }
+  Result trike(const std::string& args) { return test::run_command(quoted(kTrike) + " " + args, dir_); }
 
   fs::path write(const std::string& name, const std::string& text) {
     const fs::path p = dir_ / name;
@@ -66,7 +50,7 @@ class Cli : public ::testing::Test {
 
   // A copy of a shipped scene with one line replaced (by its text).
   fs::path scene_with(const std::string& scene, const std::string& from, const std::string& to) {
-    std::string text = read_file(kScenes + "/" + scene);
+    std::string text = read_text(kScenes + "/" + scene);
     const auto at = text.find(from);
     EXPECT_NE(at, std::string::npos) << from;
     text.replace(at, from.size(), to);
@@ -75,7 +59,7 @@ class Cli : public ::testing::Test {
 
   // 1-based line of the first occurrence of `text` in the file.
   static int line_of(const fs::path& p, const std::string& text) {
-    const std::string all = read_file(p);
+    const std::string all = read_text(p);
     auto at = all.find(text);
     if (!text.empty() && text[0] == '\n') ++at;  // the line after the newline
     return 1 + static_cast<int>(std::count(all.begin(), all.begin() + static_cast<long>(at), '\n'));
@@ -161,7 +145,7 @@ TEST_F(Cli, RunWritesTrajectorySummaryAndSceneThenReplayReadsTheTrajectory) {
   EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
   EXPECT_NE(r.out.find("fig5_1a on thesis"), std::string::npos) << r.out;
 
-  const std::string csv = read_file(out / "trajectory.csv");
+  const std::string csv = read_text(out / "trajectory.csv");
   const std::string header = csv.substr(0, csv.find('\n'));
   EXPECT_EQ(header.rfind(
                 "t_s,x_m,y_m,heading_rad,steer_rad,steer_cmd_rad,v_x_mps,v_y_mps,yaw_rate_radps,"
