@@ -11,14 +11,14 @@ set(TRIKE_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSI
 # The libraries the extension links are linked into the trike binary too:
 # one position-independent build of them serves both, so the module and the
 # command run the same object code.
-set_target_properties(trike_model trike_controller trike_scene trike_recording trike_bullet trike_runner trike_batch
+set_target_properties(trike_model trike_controller trike_scene trike_output_files trike_recording trike_bullet trike_runner trike_batch
                       PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 pybind11_add_module(trike_python MODULE trike_module.cpp)
 set_target_properties(trike_python PROPERTIES
   OUTPUT_NAME _trike
   LIBRARY_OUTPUT_DIRECTORY ${TRIKE_PYTHON_DIR}/trike)
-target_link_libraries(trike_python PRIVATE trike_runner trike_batch PkgConfig::TOMLPP nlohmann_json::nlohmann_json
+target_link_libraries(trike_python PRIVATE trike_runner trike_recording trike_batch PkgConfig::TOMLPP nlohmann_json::nlohmann_json
                                            trike_warnings)
 
 # The pure-Python part and the type stubs, copied next to the extension.

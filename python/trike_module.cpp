@@ -31,6 +31,7 @@
 #include "model/numerical_fault.hpp"
 #include "model/thesis_dynamics.hpp"
 #include "recording/scene_toml.hpp"
+#include "recording/run_dir.hpp"
 #include "recording/summary_json.hpp"
 #include "recording/trajectory_table.hpp"
 #include "runner/outcome.hpp"

@@ -17,6 +17,7 @@
 
 #include "model/kinematics.hpp"
 #include "model/thesis_dynamics.hpp"
+#include "recording/run_dir.hpp"
 #include "runner/command_file.hpp"
 #include "runner/plant_factory.hpp"
 #include "runner/runner.hpp"

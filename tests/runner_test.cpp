@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "model/numerical_fault.hpp"
+#include "recording/run_dir.hpp"
 #include "recording/trajectory_csv.hpp"
 #include "runner/exact_sensor.hpp"
 #include "runner/runner.hpp"

@@ -8,5 +8,5 @@ add_library(trike_batch
   bounds.cpp
 )
 target_include_directories(trike_batch PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
-target_link_libraries(trike_batch PUBLIC trike_runner nlohmann_json::nlohmann_json Threads::Threads
+target_link_libraries(trike_batch PUBLIC trike_runner trike_recording nlohmann_json::nlohmann_json Threads::Threads
                                   PRIVATE PkgConfig::TOMLPP trike_warnings)

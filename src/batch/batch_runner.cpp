@@ -8,11 +8,11 @@
 #include <memory>
 #include <mutex>
 #include <thread>
-#include <unistd.h>
 #include <cstdint>
 
+#include "recording/atomic_file.hpp"
 #include "recording/output_path.hpp"
-#include "recording/text_format.hpp"
+#include "recording/run_dir.hpp"
 #include "runner/outcome.hpp"
 #include "runner/plant_factory.hpp"
 #include "runner/runner.hpp"
@@ -114,15 +114,6 @@ void validate_manifest(const nlohmann::json& m, const std::string& dir) {
         !std::all_of(r.at("values").begin(), r.at("values").end(), [](const nlohmann::json& v) { return v.is_string(); }))
       bad(where + ".values: expected one string per axis");
   }
-}
-
-// Copies through a temporary and a rename: a copy killed halfway leaves no
-// file cut short under the final name.
-void copy_file_atomically(const fs::path& from, const fs::path& to) {
-  fs::path temporary = to;
-  temporary += ".tmp." + std::to_string(static_cast<long long>(::getpid()));
-  fs::copy_file(from, temporary, fs::copy_options::overwrite_existing);
-  fs::rename(temporary, to);
 }
 
 const std::vector<std::string> kTopFiles = {"batch.json", "results.csv", "results.json"};
@@ -261,7 +252,7 @@ void link_plant_dir(const fs::path& from, const fs::path& to) {
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(from))
     if (e.is_regular_file() && !e.is_symlink() && e.path().filename() != "result.json" &&
-        e.path().filename().string().find(".tmp.") == std::string::npos)
+        e.path().filename().string().find(kTemporaryInfix) == std::string::npos)
       files.push_back(e.path());
   std::sort(files.begin(), files.end());
   files.push_back(from / "result.json");

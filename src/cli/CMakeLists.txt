@@ -11,4 +11,4 @@ add_executable(trike
   export_command.cpp
 )
 target_include_directories(trike PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(trike PRIVATE trike_runner trike_batch trike_render trike_export CLI11::CLI11 nlohmann_json::nlohmann_json trike_warnings)
+target_link_libraries(trike PRIVATE trike_runner trike_recording trike_batch trike_render trike_export CLI11::CLI11 nlohmann_json::nlohmann_json trike_warnings)

@@ -15,8 +15,8 @@
 #include "batch/batch_runner.hpp"
 #include "batch/bounds.hpp"
 #include "cli/run_support.hpp"
+#include "recording/atomic_file.hpp"
 #include "recording/output_path.hpp"
-#include "recording/text_format.hpp"
 #include "runner/plant_factory.hpp"
 #include "scene/input_error.hpp"
 

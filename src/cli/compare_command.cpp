@@ -5,7 +5,6 @@
 #include <exception>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -15,7 +14,9 @@
 #include <thread>
 
 #include "cli/run_support.hpp"
+#include "recording/atomic_file.hpp"
 #include "recording/output_path.hpp"
+#include "recording/run_dir.hpp"
 #include "runner/compare.hpp"
 #include "render/renderer.hpp"
 #include "scene/input_error.hpp"
@@ -228,14 +229,7 @@ void compare(const CompareOptions& o) {
 
   const nlohmann::json j = compare_json(scene.name, run_names, results, laws);
 
-  const std::filesystem::path path = std::filesystem::path(o.out_dir) / "compare.json";
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << j.dump(2) << "\n";
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  std::filesystem::rename(tmp, path);
+  write_file_atomically((std::filesystem::path(o.out_dir) / "compare.json").string(), j.dump(2) + "\n");
   print_table(j);
 
   // Figures come from the recorded runs, never from rerunning physics.

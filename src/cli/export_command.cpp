@@ -9,8 +9,8 @@
 
 #include "export/mjcf_export.hpp"
 #include "export/urdf_export.hpp"
+#include "recording/atomic_file.hpp"
 #include "recording/output_path.hpp"
-#include "recording/text_format.hpp"
 #include "scene/input_error.hpp"
 #include "scene/scene_loader.hpp"
 

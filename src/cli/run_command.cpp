@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/run_support.hpp"
+#include "recording/run_dir.hpp"
 #include "scene/scene_loader.hpp"
 
 namespace trike::cli {

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <system_error>
 
+#include "recording/atomic_file.hpp"
 #include "scene/input_error.hpp"
 
 namespace trike {
@@ -157,10 +158,11 @@ std::size_t remove_stale_temporaries(const std::string& dir, const std::vector<s
   if (ec) return 0;
   for (const fs::directory_entry& entry : it) {
     const std::string name = entry.path().filename().string();
-    const std::size_t at = name.rfind(".tmp.");
+    const std::string infix = kTemporaryInfix;
+    const std::size_t at = name.rfind(infix);
     if (at == std::string::npos) continue;
     if (std::find(names.begin(), names.end(), name.substr(0, at)) == names.end()) continue;
-    const std::string digits = name.substr(at + 5);
+    const std::string digits = name.substr(at + infix.size());
     if (digits.empty() || digits.size() > 9 ||
         !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
       continue;

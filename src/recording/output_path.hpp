@@ -40,9 +40,10 @@ void check_not_an_input(const std::string& option, const std::string& output, co
 // resolving symlinks); false when either does not exist.
 bool lies_under(const std::string& file, const std::string& dir);
 
-// Removes the temporaries that write_file_atomically leaves when a process is
-// killed ("NAME.tmp.PID") from `dir` (not recursing): only regular files (no
-// symlinks) whose NAME is one of `names` and whose PID is not a live process.
+// Removes the temporaries that an AtomicFile (recording/atomic_file.hpp)
+// leaves when a process is killed ("NAME.tmp.PID") from `dir` (not
+// recursing): only regular files (no symlinks) whose NAME is one of `names`
+// and whose PID is not a live process.
 // Returns how many were removed.
 std::size_t remove_stale_temporaries(const std::string& dir, const std::vector<std::string>& names);
 

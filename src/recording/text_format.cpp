@@ -3,11 +3,8 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <stdexcept>
 #include <system_error>
-#include <unistd.h>
 
 namespace trike {
 
@@ -44,33 +41,6 @@ std::string toml_quoted(const std::string& text) {
     }
   }
   return out + "\"";
-}
-
-void write_file_atomically(const std::string& path, const std::string& content) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  // Unique per process so that concurrent writers of different runs in one
-  // directory do not collide on the temporary name.
-  fs::path temporary = target;
-  temporary += ".tmp." + std::to_string(static_cast<long long>(::getpid()));
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot create " + temporary.string());
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.flush();
-    if (!out) {
-      std::error_code ignored;
-      fs::remove(temporary, ignored);
-      throw std::runtime_error("cannot write " + temporary.string());
-    }
-  }
-  std::error_code ec;
-  fs::rename(temporary, target, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(temporary, ignored);
-    throw std::runtime_error("cannot rename " + temporary.string() + " to " + target.string() + ": " + ec.message());
-  }
 }
 
 }  // namespace trike

@@ -14,9 +14,4 @@ std::string format_toml_float(double value);
 // A TOML basic string literal with quotes and escapes.
 std::string toml_quoted(const std::string& text);
 
-// Writes `content` to `path` through a temporary file in the same directory
-// and a rename, so readers never see a half-written file. Throws
-// std::runtime_error naming the path on failure.
-void write_file_atomically(const std::string& path, const std::string& content);
-
 }  // namespace trike

@@ -18,7 +18,7 @@ add_library(trike_render
 target_include_directories(trike_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(trike_render
   PUBLIC Eigen3::Eigen
-  PRIVATE PkgConfig::OSMESA PkgConfig::STB PNG::PNG nlohmann_json::nlohmann_json Threads::Threads trike_warnings)
+  PRIVATE trike_output_files PkgConfig::OSMESA PkgConfig::STB PNG::PNG nlohmann_json::nlohmann_json Threads::Threads trike_warnings)
 if(EGL_FOUND)
   target_sources(trike_render PRIVATE egl_context.cpp)
   target_compile_definitions(trike_render PUBLIC TRIKE_HAVE_EGL=1)

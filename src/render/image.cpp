@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "recording/atomic_file.hpp"
 #include "render/offscreen_context.hpp"
 
 namespace trike::render {
@@ -43,7 +44,8 @@ void yuv420p_from_gl_rgba(const std::uint8_t* rgba, int width, int height, std::
 }
 
 void write_png(const Image& image, const std::filesystem::path& path) {
-  std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.c_str(), "wb"), &std::fclose);
+  AtomicFile atomic(path);
+  std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(atomic.temporary().c_str(), "wb"), &std::fclose);
   if (!file) throw RenderError("cannot write " + path.string());
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
@@ -65,7 +67,12 @@ void write_png(const Image& image, const std::filesystem::path& path) {
     png_write_row(png, image.rgb.data() + static_cast<std::size_t>(y) * image.width * 3);
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
-  if (std::fflush(file.get()) != 0) throw RenderError("cannot write " + path.string());
+  if (std::fclose(file.release()) != 0) throw RenderError("cannot write " + path.string());
+  try {
+    atomic.commit();
+  } catch (const std::runtime_error& e) {
+    throw RenderError(e.what());
+  }
 }
 
 }  // namespace trike::render

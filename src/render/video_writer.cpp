@@ -36,13 +36,13 @@ std::optional<fs::path> find_ffmpeg() {
 
 VideoWriter::VideoWriter(const fs::path& out, VideoFormat format, int width, int height, double fps)
     : out_(out),
+      partial_(out),
       frame_bytes_(static_cast<std::size_t>(width) * height * 3 / (format == VideoFormat::Mp4 ? 2 : 1)) {
   const auto ffmpeg = find_ffmpeg();
   if (!ffmpeg)
     throw RenderError("ffmpeg not found on PATH: install Debian's ffmpeg to write " + out.string() +
                       " (PNG frames need no ffmpeg: --out DIR/)");
   const fs::path dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
-  partial_ = dir / ("." + out.filename().string() + ".partial");
   log_ = dir / ("." + out.filename().string() + ".ffmpeg.log");
 
   char size[32], rate[32];
@@ -66,7 +66,7 @@ VideoWriter::VideoWriter(const fs::path& out, VideoFormat format, int width, int
                           "-loop", "0", "-f", "gif"})
       args.emplace_back(a);
   }
-  args.push_back(partial_.string());
+  args.push_back(partial_.temporary().string());
 
   int fds[2];
   if (::pipe2(fds, O_CLOEXEC) != 0) throw RenderError(std::string("pipe: ") + std::strerror(errno));
@@ -168,14 +168,17 @@ void VideoWriter::finish() {
   const std::string log = ffmpeg_log();
   std::error_code ec;
   if (!error_.empty() || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    fs::remove(partial_, ec);
+    partial_.discard();
     fs::remove(log_, ec);
     throw RenderError((error_.empty() ? "ffmpeg failed writing " + out_.string() : error_) +
                       (log.empty() ? "" : "\n" + log));
   }
   fs::remove(log_, ec);
-  fs::rename(partial_, out_, ec);
-  if (ec) throw RenderError("cannot move the video into place at " + out_.string() + ": " + ec.message());
+  try {
+    partial_.commit();
+  } catch (const std::runtime_error& e) {
+    throw RenderError("cannot move the video into place at " + out_.string() + ": " + e.what());
+  }
 }
 
 VideoWriter::~VideoWriter() {
@@ -186,8 +189,8 @@ VideoWriter::~VideoWriter() {
     while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
     }
   }
+  partial_.discard();
   std::error_code ec;
-  fs::remove(partial_, ec);
   fs::remove(log_, ec);
 }
 

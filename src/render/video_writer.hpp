@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "recording/atomic_file.hpp"
 #include "render/image.hpp"
 
 namespace trike::render {
@@ -38,7 +39,8 @@ class VideoWriter {
   void finish();
 
  private:
-  std::filesystem::path out_, partial_, log_;
+  std::filesystem::path out_, log_;
+  AtomicFile partial_;  // what ffmpeg writes, renamed to out_ by finish()
   std::size_t frame_bytes_;
   int pipe_fd_ = -1;
   int pid_ = -1;

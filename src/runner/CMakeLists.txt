@@ -11,5 +11,5 @@ add_library(trike_runner
 )
 target_include_directories(trike_runner PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
 target_link_libraries(trike_runner
-  PUBLIC trike_controller trike_model trike_geometry trike_scene trike_recording nlohmann_json::nlohmann_json trike_bullet
+  PUBLIC trike_controller trike_model trike_geometry trike_scene nlohmann_json::nlohmann_json trike_bullet
   PRIVATE trike_warnings)

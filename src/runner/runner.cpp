@@ -1,17 +1,11 @@
 #include "runner/runner.hpp"
 
 #include <cmath>
-#include <filesystem>
-#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "model/angle.hpp"
 #include "model/feasible_accel.hpp"
 #include "model/numerical_fault.hpp"
-#include "recording/scene_toml.hpp"
-#include "recording/summary_json.hpp"
-#include "recording/text_format.hpp"
-#include "recording/trajectory_csv.hpp"
 
 namespace trike {
 
@@ -244,21 +238,6 @@ RunResult run_open_loop(const Scene& scene, Plant& plant, ObstacleSensor& sensor
   return run_loop(scene, plant, sensor, command, schedule_ends_first ? schedule.end_time_s() : scene.duration_s,
                   schedule_ends_first ? "the command schedule ends at its last row" : "the scene's duration_s ends the run",
                   options);
-}
-
-void write_run_dir(const std::string& dir, const Scene& scene, const RunResult& result,
-                   const nlohmann::json& settings, bool with_trajectory) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw std::runtime_error("cannot create the output directory " + dir + ": " + ec.message());
-  const fs::path d(dir);
-  if (with_trajectory) write_file_atomically((d / "trajectory.csv").string(), trajectory_csv(result.rows));
-  write_file_atomically((d / "scene.toml").string(), scene_to_toml(scene));
-  // summary.json last: its presence says the run directory is complete.
-  const nlohmann::json summary =
-      summary_json(scene, result.summary, settings, check_expectations(scene.expect, result.summary));
-  write_file_atomically((d / "summary.json").string(), summary.dump(2) + "\n");
 }
 
 }  // namespace trike

@@ -97,11 +97,4 @@ RunResult run_closed_loop(const Scene& scene, Plant& plant, ObstacleSensor& sens
 RunResult run_open_loop(const Scene& scene, Plant& plant, ObstacleSensor& sensor, const CommandSchedule& schedule,
                         const RunOptions& options = {});
 
-// Writes DIR/trajectory.csv (unless `with_trajectory` is false),
-// DIR/summary.json and DIR/scene.toml (each to a temporary file in DIR, then
-// renamed), creating DIR if needed. `settings` becomes summary.json's
-// "settings". Throws std::runtime_error on I/O failure.
-void write_run_dir(const std::string& dir, const Scene& scene, const RunResult& result,
-                   const nlohmann::json& settings, bool with_trajectory = true);
-
 }  // namespace trike
