@@ -537,14 +537,14 @@ TEST(BatchPieces, CsvCellsAreQuotedOnlyWhenNeeded) {
 TEST(BatchPieces, DeviationFromBulletByHand) {
   // Bullet at the origin; the plant 3 m right and 4 m up at t = 0.01 s only,
   // then back: max 5 m, final 0; reach times 10 s and 12 s.
-  TrajectoryPoints bullet{{0.0, 0.01, 0.02}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
-  TrajectoryPoints plant{{0.0, 0.01, 0.02, 0.03}, {0.0, 3.0, 0.0, 7.0}, {0.0, 4.0, 0.0, 7.0}};
+  PathSamples bullet{{0.0, 0.01, 0.02}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {}, {}};
+  PathSamples plant{{0.0, 0.01, 0.02, 0.03}, {0.0, 3.0, 0.0, 7.0}, {0.0, 4.0, 0.0, 7.0}, {}, {}};
   ResultRow row;
   row.reach_time_s = 12.0;
   set_bullet_deviations(row, plant, bullet, 10.0);
   EXPECT_DOUBLE_EQ(*row.max_position_deviation_from_bullet_m, 5.0);
   EXPECT_DOUBLE_EQ(*row.final_position_deviation_from_bullet_m, 0.0);  // the 4th row has no partner
-  EXPECT_DOUBLE_EQ(*row.reach_time_deviation_from_bullet_s, 2.0);
+  EXPECT_DOUBLE_EQ(*row.reach_time_deviation_from_bullet_s, 2.0);  // plant minus Bullet: 12 s - 10 s
 }
 
 TEST(BatchPieces, BoundsHoldOnTheirOwnMeasurementAndCatchAChange) {

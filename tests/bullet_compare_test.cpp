@@ -1,6 +1,7 @@
 // `trike compare`, run as a user runs it: the run directories and
 // compare.json it writes, its metrics recomputed independently from the
-// trajectories it wrote, and its refusal of bad --plants.
+// trajectories it wrote, its agreement with `trike batch` on the same runs,
+// and its refusal of bad --plants.
 
 #include <gtest/gtest.h>
 
@@ -159,6 +160,100 @@ TEST_F(Compare, ParallelPlantsWriteWhatSequentialPlantsWrite) {
       EXPECT_FALSE(one.empty()) << plant << "/" << file;
       EXPECT_EQ(read_text(dir_ / "j2" / plant / file), one) << plant << "/" << file;
     }
+}
+
+// results.csv as rows of cells by column name (quoted cells unquoted).
+std::vector<std::map<std::string, std::string>> read_results_csv(const fs::path& p) {
+  std::ifstream in(p);
+  auto cells = [](const std::string& line) {
+    std::vector<std::string> out(1);
+    bool quoted = false;
+    for (std::size_t i = 0; i < line.size(); ++i) {
+      const char c = line[i];
+      if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        out.back() += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = !quoted;
+      } else if (c == ',' && !quoted) {
+        out.emplace_back();
+      } else {
+        out.back() += c;
+      }
+    }
+    return out;
+  };
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> names = cells(line);
+  std::vector<std::map<std::string, std::string>> rows;
+  while (std::getline(in, line)) {
+    const std::vector<std::string> values = cells(line);
+    std::map<std::string, std::string> row;
+    for (std::size_t i = 0; i < names.size() && i < values.size(); ++i) row[names[i]] = values[i];
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// The same scene through `trike compare` and `trike batch`: compare.json's
+// exact-vs-Bullet pair and results.csv's exact row report the same
+// deviations, with the same sign (exact minus Bullet). Both come from one
+// metrics module, and the recorded trajectories read back to the doubles
+// of the runs (shortest round-trip decimals), so they agree exactly.
+TEST_F(Compare, CompareJsonAndBatchResultsAgreeOnTheSameRuns) {
+  // A goal 2.2 m away (fig5_1a's gains): both plants reach it within the
+  // duration, so the reach-time difference is a number on both sides.
+  std::string text = read_text(fs::path(TRIKE_SOURCE_DIR) / "scenes" / "fig5_1a.toml");
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+           {"duration_s = 200.0", "duration_s = 30.0"},
+           {"position_m = [10.0, 10.0]", "position_m = [3.0, 2.0]"}}) {
+    ASSERT_NE(text.find(from), std::string::npos) << from;
+    text.replace(text.find(from), from.size(), to);
+  }
+  ASSERT_NE(text.find("[expect]"), std::string::npos);
+  text.erase(text.find("[expect]"));  // its reach time is the full scene's
+  const fs::path scene = dir_ / "near_goal.toml";
+  std::ofstream(scene) << text;
+
+  ASSERT_EQ(trike("compare '" + scene.string() + "' --out '" + (dir_ / "c").string() +
+                  "' --plants exact,bullet --no-figure"),
+            0)
+      << read_text(dir_ / "stderr.txt");
+  ASSERT_EQ(trike("batch '" + scene.string() + "' --out '" + (dir_ / "b").string() + "' --plants exact,bullet"), 0)
+      << read_text(dir_ / "stderr.txt");
+
+  const nlohmann::json j = nlohmann::json::parse(read_text(dir_ / "c" / "compare.json"));
+  ASSERT_EQ(j.at("pairs").size(), 1u);
+  const nlohmann::json& pair = j.at("pairs")[0];
+  ASSERT_EQ(pair.at("plants"), nlohmann::json({"exact", "bullet"}));
+  const auto rows = read_results_csv(dir_ / "b" / "results.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  std::map<std::string, std::map<std::string, std::string>> by_plant;
+  for (const auto& r : rows) by_plant[r.at("plant")] = r;
+  ASSERT_TRUE(by_plant.count("exact") && by_plant.count("bullet"));
+  const auto& exact = by_plant.at("exact");
+
+  // The runs themselves: the same outcome and reach time on both sides.
+  for (const char* plant : {"exact", "bullet"}) {
+    const nlohmann::json& run = j.at("runs").at(plant);
+    ASSERT_EQ(run.at("outcome"), "reached") << plant;
+    EXPECT_EQ(by_plant.at(plant).at("outcome"), "reached") << plant;
+    EXPECT_EQ(std::stod(by_plant.at(plant).at("reach_time_s")), run.at("reach_time_s").get<double>()) << plant;
+    EXPECT_EQ(std::stod(by_plant.at(plant).at("path_length_m")), run.at("path_length_m").get<double>()) << plant;
+  }
+  // The sign convention: the run minus its reference (Bullet).
+  const double reach_difference_s = pair.at("reach_time_difference_s").get<double>();
+  EXPECT_EQ(reach_difference_s,
+            j.at("runs").at("exact").at("reach_time_s").get<double>() -
+                j.at("runs").at("bullet").at("reach_time_s").get<double>());
+  EXPECT_EQ(std::stod(exact.at("reach_time_deviation_from_bullet_s")), reach_difference_s);
+  // Two plants, two paths: a deviation that is not zero, the same on both sides.
+  ASSERT_GT(pair.at("position_max_m").get<double>(), 0.0);
+  EXPECT_EQ(std::stod(exact.at("max_position_deviation_from_bullet_m")), pair.at("position_max_m").get<double>());
+  // Bullet is its own reference: no deviation columns on its row.
+  EXPECT_EQ(by_plant.at("bullet").at("reach_time_deviation_from_bullet_s"), "");
+  EXPECT_EQ(by_plant.at("bullet").at("max_position_deviation_from_bullet_m"), "");
 }
 
 TEST_F(Compare, RejectsUnknownPlantsBeforeWritingAnything) {

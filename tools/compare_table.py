@@ -65,7 +65,7 @@ def main():
 
     lines = [
         "| scene | thesis | exact | Bullet | thesis-Bullet position RMS / max (m) | exact-Bullet position RMS / max (m)"
-        " | exact-Bullet heading RMS (rad) | Bullet - exact reach time (s) | Bullet max lateral slip (m/s)"
+        " | exact-Bullet heading RMS (rad) | exact - Bullet reach time (s) | Bullet max lateral slip (m/s)"
         " | Bullet G vs Block B RMS (N) | accel residual / command RMS (m/s^2) |",
         "|---|---|---|---|---|---|---|---|---|---|---|",
     ]

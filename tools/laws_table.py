@@ -73,7 +73,7 @@ def main():
 
     lines = [
         "| figure | law | plant | outcome | reach (s) | reversals / stops | path (m) | min clearance (m)"
-        " | infeasible RMS (m/s^2) | exact-Bullet position RMS (m) / reach diff (s)"
+        " | infeasible RMS (m/s^2) | exact-Bullet position RMS (m) / reach time exact - Bullet (s)"
         " | G vs Block B RMS (N): as run / fed feasible | accel residual RMS (m/s^2) vs command / feasible / Block B input |",
         "|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]

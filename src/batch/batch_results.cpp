@@ -202,7 +202,7 @@ nlohmann::json results_json(const std::vector<std::string>& axis_columns, const 
   return j;
 }
 
-TrajectoryPoints read_trajectory_points(const std::string& path) {
+PathSamples read_trajectory_points(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot open " + path);
   std::string line;
@@ -219,7 +219,7 @@ TrajectoryPoints read_trajectory_points(const std::string& path) {
   }
   if (it < 0 || ix < 0 || iy < 0) throw std::runtime_error(path + ": no t_s, x_m, y_m columns");
   const int last = std::max({it, ix, iy});
-  TrajectoryPoints p;
+  PathSamples p;
   while (std::getline(in, line)) {
     double t = 0.0, x = 0.0, y = 0.0;
     std::size_t start = 0;
@@ -243,21 +243,12 @@ TrajectoryPoints read_trajectory_points(const std::string& path) {
   return p;
 }
 
-void set_bullet_deviations(ResultRow& row, const TrajectoryPoints& plant, const TrajectoryPoints& bullet,
+void set_bullet_deviations(ResultRow& row, const PathSamples& plant, const PathSamples& bullet,
                            const std::optional<double>& bullet_reach_time_s) {
-  const std::size_t n = std::min(plant.t_s.size(), bullet.t_s.size());
-  std::optional<double> max_m, last_m;
-  for (std::size_t k = 0; k < n; ++k) {
-    // Both runs step the same control period; 1e-9 s allows for the decimal
-    // round trip of the times through the CSV, far below any period.
-    if (std::abs(plant.t_s[k] - bullet.t_s[k]) > 1e-9) break;
-    const double d = std::hypot(plant.x_m[k] - bullet.x_m[k], plant.y_m[k] - bullet.y_m[k]);
-    max_m = std::max(max_m.value_or(0.0), d);
-    last_m = d;
-  }
-  row.max_position_deviation_from_bullet_m = max_m;
-  row.final_position_deviation_from_bullet_m = last_m;
-  if (row.reach_time_s && bullet_reach_time_s) row.reach_time_deviation_from_bullet_s = *row.reach_time_s - *bullet_reach_time_s;
+  const PathDeviation d = path_deviation(plant, bullet);
+  row.max_position_deviation_from_bullet_m = d.position_max_m;
+  row.final_position_deviation_from_bullet_m = d.position_final_m;
+  row.reach_time_deviation_from_bullet_s = reach_time_difference_s(row.reach_time_s, bullet_reach_time_s);
 }
 
 }  // namespace trike::batch

@@ -11,6 +11,9 @@
 //   infeasible_accel_rms_mps2, forward_speed_reversals, stops,
 //   heading_turned_rad, wall_time_s
 // wall_time_s is last so that determinism checks can drop it (`cut`).
+// The *_deviation_from_bullet_* columns are runner/compare.hpp's metrics of
+// the plant's run against Bullet's, with its sign convention (plant minus
+// Bullet), the same numbers `trike compare` writes to compare.json.
 // Empty cells: no value (not reached, no obstacles, no [expect], no Bullet
 // run to compare with). outcome is one of the runner's outcomes, "error"
 // (exception or invalid resolved scene; reason says why) or "not_run".
@@ -19,6 +22,8 @@
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "runner/compare.hpp"
 
 namespace trike::batch {
 
@@ -38,9 +43,9 @@ struct ResultRow {
   std::optional<int> steps;
   std::optional<bool> expect_held;       // none without [expect]
   std::optional<std::string> expected_outcome;
-  // Against the Bullet run of the same scene, row by row (same control period):
-  std::optional<double> max_position_deviation_from_bullet_m;    // max |CM - CM_bullet| over common rows
-  std::optional<double> final_position_deviation_from_bullet_m;  // at the last common row
+  // Against the Bullet run of the same scene (runner/compare.hpp's path_deviation):
+  std::optional<double> max_position_deviation_from_bullet_m;    // max |CM - CM_bullet| over aligned rows
+  std::optional<double> final_position_deviation_from_bullet_m;  // at the last aligned row
   std::optional<double> reach_time_deviation_from_bullet_s;      // reach time minus Bullet's, both reached
   // Motion quality (RunSummary): empty for runs that did not happen.
   std::optional<double> infeasible_accel_rms_mps2;
@@ -68,16 +73,14 @@ std::optional<ResultRow> read_marker(const std::string& path, const std::string&
 // CSV cell: quoted (with "" for ") when it holds a comma, quote or newline.
 std::string csv_cell(const std::string& text);
 
-// CM positions of a trajectory.csv (columns t_s, x_m, y_m). Throws
-// std::runtime_error when the file cannot be read or lacks the columns.
-struct TrajectoryPoints {
-  std::vector<double> t_s, x_m, y_m;
-};
-TrajectoryPoints read_trajectory_points(const std::string& path);
+// CM positions of a trajectory.csv (columns t_s, x_m, y_m; heading and
+// torque left empty). Throws std::runtime_error when the file cannot be read
+// or lacks the columns, InputError for a cell that is not a finite number.
+PathSamples read_trajectory_points(const std::string& path);
 
-// Fills the deviation fields of `row` from the two trajectories (rows
-// paired by index while their times agree to 1e-9 s).
-void set_bullet_deviations(ResultRow& row, const TrajectoryPoints& plant, const TrajectoryPoints& bullet,
+// Fills the deviation fields of `row` from the two trajectories
+// (path_deviation of the plant's against Bullet's).
+void set_bullet_deviations(ResultRow& row, const PathSamples& plant, const PathSamples& bullet,
                            const std::optional<double>& bullet_reach_time_s);
 
 }  // namespace trike::batch

@@ -345,7 +345,7 @@ std::vector<ResultRow> collect_rows(const std::string& out_dir, const nlohmann::
     const auto bullet = std::find_if(rows.begin() + static_cast<std::ptrdiff_t>(first), rows.end(),
                                      [](const ResultRow& r) { return r.plant == "bullet"; });
     if (bullet == rows.end() || !simulated(*bullet)) continue;
-    std::optional<TrajectoryPoints> bullet_points;
+    std::optional<PathSamples> bullet_points;
     try {
       bullet_points = read_trajectory_points((run_dir(out_dir, id) / "bullet" / "trajectory.csv").string());
     } catch (const InputError&) {
@@ -357,7 +357,7 @@ std::vector<ResultRow> collect_rows(const std::string& out_dir, const nlohmann::
     for (std::size_t k = first; k < rows.size(); ++k) {
       if (rows[k].plant == "bullet" || !simulated(rows[k])) continue;
       try {
-        const TrajectoryPoints points =
+        const PathSamples points =
             read_trajectory_points((run_dir(out_dir, id) / rows[k].plant / "trajectory.csv").string());
         set_bullet_deviations(rows[k], points, *bullet_points, bullet_reach);
       } catch (const InputError&) {

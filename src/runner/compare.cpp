@@ -28,31 +28,15 @@ nlohmann::json run_json(const RunSummary& s) {
 
 nlohmann::json pair_json(const std::string& a_name, const RunResult& a, const std::string& b_name,
                          const RunResult& b) {
-  const size_t n = std::min(a.rows.size(), b.rows.size());
-  double pos_sq = 0.0, pos_max = 0.0, heading_sq = 0.0, torque_sq = 0.0;
-  for (size_t k = 0; k < n; ++k) {
-    const RunRecord& ra = a.rows[k];
-    const RunRecord& rb = b.rows[k];
-    const double d = (ra.state.position_m - rb.state.position_m).norm();
-    pos_sq += d * d;
-    pos_max = std::max(pos_max, d);
-    const double dh = wrap_to_pi(ra.state.heading_rad - rb.state.heading_rad);
-    heading_sq += dh * dh;
-    const double dt = ra.drive_torque_Nm - rb.drive_torque_Nm;
-    torque_sq += dt * dt;
-  }
-  const double inv_n = n > 0 ? 1.0 / static_cast<double>(n) : 0.0;
-  nlohmann::json j = {{"plants", {a_name, b_name}},
-                      {"aligned_rows", n},
-                      {"position_rms_m", std::sqrt(pos_sq * inv_n)},
-                      {"position_max_m", pos_max},
-                      {"heading_rms_rad", std::sqrt(heading_sq * inv_n)},
-                      {"drive_torque_rms_difference_Nm", std::sqrt(torque_sq * inv_n)}};
-  if (a.summary.reach_time_s && b.summary.reach_time_s)
-    j["reach_time_difference_s"] = *b.summary.reach_time_s - *a.summary.reach_time_s;
-  else
-    j["reach_time_difference_s"] = nullptr;
-  return j;
+  const PathDeviation d = path_deviation(path_samples(a.rows), path_samples(b.rows));
+  const std::optional<double> reach = reach_time_difference_s(a.summary.reach_time_s, b.summary.reach_time_s);
+  return {{"plants", {a_name, b_name}},
+          {"aligned_rows", d.aligned_rows},
+          {"position_rms_m", d.position_rms_m},
+          {"position_max_m", d.position_max_m.value_or(0.0)},
+          {"heading_rms_rad", d.heading_rms_rad.value_or(0.0)},
+          {"drive_torque_rms_difference_Nm", d.drive_torque_rms_difference_Nm.value_or(0.0)},
+          {"reach_time_difference_s", optional_json(reach)}};
 }
 
 double extra(const RunRecord& r, const std::string& name) {
@@ -112,6 +96,59 @@ nlohmann::json bullet_json(const RunResult& bullet) {
 }
 
 }  // namespace
+
+PathSamples path_samples(const std::vector<RunRecord>& rows) {
+  PathSamples p;
+  for (auto* column : {&p.t_s, &p.x_m, &p.y_m, &p.heading_rad, &p.drive_torque_Nm}) column->reserve(rows.size());
+  for (const RunRecord& r : rows) {
+    p.t_s.push_back(r.t_s);
+    p.x_m.push_back(r.state.position_m.x());
+    p.y_m.push_back(r.state.position_m.y());
+    p.heading_rad.push_back(r.state.heading_rad);
+    p.drive_torque_Nm.push_back(r.drive_torque_Nm);
+  }
+  return p;
+}
+
+PathDeviation path_deviation(const PathSamples& run, const PathSamples& reference) {
+  const std::size_t n_max = std::min(run.t_s.size(), reference.t_s.size());
+  // A column enters only when both runs carry it for every row compared.
+  const bool headings = run.heading_rad.size() >= n_max && reference.heading_rad.size() >= n_max &&
+                        !run.heading_rad.empty() && !reference.heading_rad.empty();
+  const bool torques = run.drive_torque_Nm.size() >= n_max && reference.drive_torque_Nm.size() >= n_max &&
+                       !run.drive_torque_Nm.empty() && !reference.drive_torque_Nm.empty();
+  PathDeviation d;
+  double position_sq = 0.0, heading_sq = 0.0, torque_sq = 0.0;
+  std::size_t n = 0;
+  for (; n < n_max; ++n) {
+    if (std::abs(run.t_s[n] - reference.t_s[n]) > kAlignedTimeTolerance_s) break;
+    // hypot rather than sqrt(dx^2 + dy^2): no overflow or underflow of the squares.
+    const double distance = std::hypot(run.x_m[n] - reference.x_m[n], run.y_m[n] - reference.y_m[n]);
+    position_sq += distance * distance;
+    d.position_max_m = std::max(d.position_max_m.value_or(0.0), distance);
+    d.position_final_m = distance;
+    if (headings) {
+      const double dh = wrap_to_pi(run.heading_rad[n] - reference.heading_rad[n]);
+      heading_sq += dh * dh;
+    }
+    if (torques) {
+      const double dt = run.drive_torque_Nm[n] - reference.drive_torque_Nm[n];
+      torque_sq += dt * dt;
+    }
+  }
+  d.aligned_rows = n;
+  const double inv_n = n > 0 ? 1.0 / static_cast<double>(n) : 0.0;
+  d.position_rms_m = std::sqrt(position_sq * inv_n);
+  if (headings) d.heading_rms_rad = std::sqrt(heading_sq * inv_n);
+  if (torques) d.drive_torque_rms_difference_Nm = std::sqrt(torque_sq * inv_n);
+  return d;
+}
+
+std::optional<double> reach_time_difference_s(const std::optional<double>& run_s,
+                                              const std::optional<double>& reference_s) {
+  if (!run_s || !reference_s) return std::nullopt;
+  return *run_s - *reference_s;
+}
 
 nlohmann::json compare_json(const std::string& scene_name, const std::vector<std::string>& plants,
                             const std::map<std::string, RunResult>& results, const std::vector<std::string>& laws) {
