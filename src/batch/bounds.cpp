@@ -1,7 +1,6 @@
 #include "batch/bounds.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <sstream>
 #include <toml++/toml.h>
@@ -79,8 +78,8 @@ std::string bounds_toml(const std::vector<ResultRow>& rows, const std::string& h
 }
 
 std::vector<std::string> check_bounds(const std::string& bounds_path, const std::vector<ResultRow>& rows) {
-  if (!std::ifstream(bounds_path)) throw InputError(bounds_path + ": cannot read the bounds file");
-  // A regular file of bounded size, as every TOML input.
+  // A regular file of bounded size, as every TOML input (checked before
+  // opening it: opening a FIFO would block).
   const std::string text = read_bounded_text_file(bounds_path, kMaxInputFileBytes, "bounds file");
   toml::table root;
   try {
