@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "model/numerical_fault.hpp"
+#include "recording/atomic_file.hpp"
 #include "recording/run_dir.hpp"
 #include "recording/trajectory_csv.hpp"
 #include "runner/exact_sensor.hpp"
@@ -485,6 +486,47 @@ TEST(TrajectoryCsv, HeaderIsTheSharedFormatThenSortedExtras) {
   EXPECT_EQ(csv.find("nan"), std::string::npos);
   const std::string row_a = csv.substr(csv.find('\n') + 1, csv.find('\n', csv.find('\n') + 1) - csv.find('\n') - 1);
   EXPECT_EQ(row_a.substr(row_a.size() - 3), ",,1");
+}
+
+// The one way trike writes a file: the target is replaced only by commit(),
+// and an AtomicFile dropped without it leaves neither a temporary nor a
+// change to the target.
+TEST(AtomicFile, ReplacesTheTargetOnlyOnCommitAndLeavesNoTemporary) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "trike_runner_test_atomic";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path target = dir / "out.txt";
+  write_file_atomically(target.string(), "first");
+  {
+    AtomicFile file(target);
+    EXPECT_EQ(file.temporary().parent_path(), target.parent_path());  // a rename within one directory
+    std::ofstream(file.temporary()) << "second";
+  }  // dropped: an error on the way
+  EXPECT_EQ(test::read_text(target), "first");
+  {
+    AtomicFile file(target);
+    std::ofstream(file.temporary()) << "third";
+    file.commit();
+  }
+  EXPECT_EQ(test::read_text(target), "third");
+  copy_file_atomically(target, dir / "copy.txt");
+  EXPECT_EQ(test::read_text(dir / "copy.txt"), "third");
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"copy.txt", "out.txt"}));
+  // A temporary that cannot be renamed (the target is a non-empty directory):
+  // the error names both paths and the temporary is gone.
+  fs::create_directories(dir / "busy" / "inside");
+  try {
+    write_file_atomically((dir / "busy").string(), "x");
+    ADD_FAILURE() << "renaming over a non-empty directory succeeded";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot rename"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(temporary_path(dir / "busy")));
+  fs::remove_all(dir);
 }
 
 TEST(RunDir, WritesTheThreeFilesAtomicallyWithTheSummaryKeys) {
