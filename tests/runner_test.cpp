@@ -19,6 +19,7 @@
 #include "recording/atomic_file.hpp"
 #include "recording/run_dir.hpp"
 #include "recording/trajectory_csv.hpp"
+#include "runner/compare.hpp"
 #include "runner/exact_sensor.hpp"
 #include "runner/runner.hpp"
 #include "scene/scene_loader.hpp"
@@ -486,6 +487,32 @@ TEST(TrajectoryCsv, HeaderIsTheSharedFormatThenSortedExtras) {
   EXPECT_EQ(csv.find("nan"), std::string::npos);
   const std::string row_a = csv.substr(csv.find('\n') + 1, csv.find('\n', csv.find('\n') + 1) - csv.find('\n') - 1);
   EXPECT_EQ(row_a.substr(row_a.size() - 3), ",,1");
+}
+
+// The comparison metrics by hand: rows pair while their times agree, the
+// heading difference goes the short way round, and a difference is the run
+// minus its reference.
+TEST(CompareMetrics, PathDeviationByHand) {
+  PathSamples run{{0.0, 0.1, 0.2, 0.3}, {0.0, 3.0, 1.0, 9.0}, {0.0, 4.0, 0.0, 9.0}, {3.1, 0.0, 0.0, 0.0},
+                  {1.0, 2.0, 2.0, 0.0}};
+  PathSamples reference{{0.0, 0.1, 0.2, 0.35}, {0.0, 0.0, 0.0, 0.0}, {0.0, 0.0, 0.0, 0.0}, {-3.1, 0.0, 0.0, 0.0},
+                        {1.0, 0.0, 2.0, 0.0}};
+  const PathDeviation d = path_deviation(run, reference);
+  EXPECT_EQ(d.aligned_rows, 3u);  // t = 0.3 vs 0.35: not the same period
+  EXPECT_DOUBLE_EQ(*d.position_max_m, 5.0);
+  EXPECT_DOUBLE_EQ(*d.position_final_m, 1.0);
+  EXPECT_DOUBLE_EQ(d.position_rms_m, std::sqrt((0.0 + 25.0 + 1.0) / 3.0));
+  // 3.1 - (-3.1) = 6.2 rad is 6.2 - 2 pi the short way (the wrap is exact; the
+  // tolerance is the round-off of the RMS square root, a few ulp of 0.05 rad).
+  EXPECT_NEAR(*d.heading_rms_rad, std::abs(6.2 - 2.0 * std::numbers::pi) / std::sqrt(3.0), 1e-15);
+  EXPECT_DOUBLE_EQ(*d.drive_torque_rms_difference_Nm, 2.0 / std::sqrt(3.0));
+  EXPECT_DOUBLE_EQ(*reach_time_difference_s(12.0, 10.0), 2.0);  // reached 2 s after the reference
+  EXPECT_FALSE(reach_time_difference_s(12.0, std::nullopt));
+  // Positions only (a recorded trajectory read for its CM): no heading or torque metrics.
+  run.heading_rad.clear();
+  run.drive_torque_Nm.clear();
+  EXPECT_FALSE(path_deviation(run, reference).heading_rms_rad);
+  EXPECT_FALSE(path_deviation(run, reference).drive_torque_rms_difference_Nm);
 }
 
 // The one way trike writes a file: the target is replaced only by commit(),
