@@ -5,8 +5,8 @@ add_library(trike_output_files
   atomic_file.cpp
   output_path.cpp
 )
-target_include_directories(trike_output_files PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(trike_output_files PRIVATE trike_warnings)
+trike_package_library(trike_output_files output_files)
+target_link_libraries(trike_output_files PRIVATE $<BUILD_INTERFACE:trike_warnings>)
 
 # Recording a run: trajectory.csv, summary.json and scene.toml writers and
 # the run directory. Above the runner, whose record types it writes.
@@ -18,6 +18,6 @@ add_library(trike_recording
   trajectory_table.cpp
   run_dir.cpp
 )
-target_include_directories(trike_recording PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
+trike_package_library(trike_recording recording)
 target_link_libraries(trike_recording PUBLIC trike_output_files trike_runner trike_scene trike_controller
-                                             nlohmann_json::nlohmann_json PRIVATE trike_warnings)
+                                             nlohmann_json::nlohmann_json PRIVATE $<BUILD_INTERFACE:trike_warnings>)
