@@ -55,7 +55,8 @@ void copy_file_atomically(const fs::path& from, const fs::path& to) {
   AtomicFile file{to};
   std::error_code ec;
   fs::copy_file(from, file.temporary(), fs::copy_options::overwrite_existing, ec);
-  if (ec) throw std::runtime_error("cannot copy " + from.string() + " to " + file.temporary().string() + ": " + ec.message());
+  if (ec)
+    throw std::runtime_error("cannot copy " + from.string() + " to " + file.temporary().string() + ": " + ec.message());
   file.commit();
 }
 

@@ -12,8 +12,8 @@
 
 namespace trike {
 
-void write_run_dir(const std::string& dir, const Scene& scene, const RunResult& result,
-                   const nlohmann::json& settings, bool with_trajectory) {
+void write_run_dir(const std::string& dir, const Scene& scene, const RunResult& result, const nlohmann::json& settings,
+                   bool with_trajectory) {
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(dir, ec);

@@ -13,7 +13,7 @@ namespace trike {
 // DIR/summary.json and DIR/scene.toml (each to a temporary file in DIR, then
 // renamed), creating DIR if needed. `settings` becomes summary.json's
 // "settings". Throws std::runtime_error on I/O failure.
-void write_run_dir(const std::string& dir, const Scene& scene, const RunResult& result,
-                   const nlohmann::json& settings, bool with_trajectory = true);
+void write_run_dir(const std::string& dir, const Scene& scene, const RunResult& result, const nlohmann::json& settings,
+                   bool with_trajectory = true);
 
 }  // namespace trike

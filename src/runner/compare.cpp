@@ -26,8 +26,7 @@ nlohmann::json run_json(const RunSummary& s) {
           {"heading_turned_rad", s.heading_turned_rad}};
 }
 
-nlohmann::json pair_json(const std::string& a_name, const RunResult& a, const std::string& b_name,
-                         const RunResult& b) {
+nlohmann::json pair_json(const std::string& a_name, const RunResult& a, const std::string& b_name, const RunResult& b) {
   const PathDeviation d = path_deviation(path_samples(a.rows), path_samples(b.rows));
   const std::optional<double> reach = reach_time_difference_s(a.summary.reach_time_s, b.summary.reach_time_s);
   return {{"plants", {a_name, b_name}},

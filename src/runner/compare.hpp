@@ -51,9 +51,9 @@ namespace trike {
 // may be left empty (a reader that needs positions only); the metrics of an
 // empty column are then absent.
 struct PathSamples {
-  std::vector<double> t_s, x_m, y_m;     // CM position (world frame)
-  std::vector<double> heading_rad;       // unwrapped heading, or empty
-  std::vector<double> drive_torque_Nm;   // tau_1 applied, or empty
+  std::vector<double> t_s, x_m, y_m;    // CM position (world frame)
+  std::vector<double> heading_rad;      // unwrapped heading, or empty
+  std::vector<double> drive_torque_Nm;  // tau_1 applied, or empty
 };
 PathSamples path_samples(const std::vector<RunRecord>& rows);
 
@@ -65,10 +65,10 @@ inline constexpr double kAlignedTimeTolerance_s = 1e-9;
 // The deviation of `run` from `reference` over their aligned rows.
 struct PathDeviation {
   std::size_t aligned_rows = 0;
-  double position_rms_m = 0.0;                 // RMS of |CM - CM_ref|; 0 without aligned rows
-  std::optional<double> position_max_m;        // max |CM - CM_ref|; none without aligned rows
-  std::optional<double> position_final_m;      // |CM - CM_ref| at the last aligned row
-  std::optional<double> heading_rms_rad;       // RMS of heading - heading_ref wrapped to [-pi, pi]
+  double position_rms_m = 0.0;                           // RMS of |CM - CM_ref|; 0 without aligned rows
+  std::optional<double> position_max_m;                  // max |CM - CM_ref|; none without aligned rows
+  std::optional<double> position_final_m;                // |CM - CM_ref| at the last aligned row
+  std::optional<double> heading_rms_rad;                 // RMS of heading - heading_ref wrapped to [-pi, pi]
   std::optional<double> drive_torque_rms_difference_Nm;  // RMS of tau_1 - tau_1_ref
 };
 PathDeviation path_deviation(const PathSamples& run, const PathSamples& reference);
