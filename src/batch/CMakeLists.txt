@@ -8,5 +8,5 @@ add_library(trike_batch
   bounds.cpp
 )
 trike_package_library(trike_batch batch)
-target_link_libraries(trike_batch PUBLIC trike_recording trike_runner nlohmann_json::nlohmann_json Threads::Threads
+target_link_libraries(trike_batch PUBLIC trike_runner trike_recording nlohmann_json::nlohmann_json Threads::Threads
                                   PRIVATE PkgConfig::TOMLPP $<BUILD_INTERFACE:trike_warnings>)
