@@ -40,7 +40,9 @@ nlohmann::json bullet_settings_json(const Scene& scene) {
   j["engine"] = "Bullet btMultiBody, double precision";
   j["bullet_version"] = btGetVersion();
   j["physics_step_s"] = s.physics_step_s;
+  j["solver"] = bullet_solver_name(s.solver);
   j["solver_iterations"] = s.solver_iterations;
+  j["residual_threshold_m2ps2"] = s.residual_threshold_m2ps2;
   j["friction"] = s.friction;
   j["wheel_shape"] = wheel_shape_name(s.wheel_shape);
   j["cm_height_m"] = s.cm_height_m;

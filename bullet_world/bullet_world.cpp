@@ -3,6 +3,9 @@
 #include <cmath>
 #include <string>
 
+#include <BulletDynamics/MLCPSolvers/btDantzigSolver.h>
+#include <BulletDynamics/MLCPSolvers/btLemkeSolver.h>
+
 #include "scene/input_error.hpp"
 
 namespace trike {
@@ -12,16 +15,31 @@ BulletWorld::BulletWorld(const std::vector<Obstacle>& obstacles, const BulletSet
   if (!(settings.physics_step_s > 0.0) || !std::isfinite(settings.physics_step_s))
     throw InputError("bullet.physics_step_s: must be a positive number of seconds");
   if (settings.solver_iterations < 1) throw InputError("bullet.solver_iterations: must be at least 1");
+  if (!(settings.residual_threshold_m2ps2 >= 0.0))
+    throw InputError("bullet.residual_threshold_m2ps2: must be non-negative");
   if (!(settings.friction >= 0.0)) throw InputError("bullet.friction: must be non-negative");
 
   collision_config_ = std::make_unique<btDefaultCollisionConfiguration>();
   dispatcher_ = std::make_unique<btCollisionDispatcher>(collision_config_.get());
   broadphase_ = std::make_unique<btDbvtBroadphase>();
-  solver_ = std::make_unique<btMultiBodyConstraintSolver>();
+  switch (settings.solver) {
+    case BulletSolver::Pgs:
+      solver_ = std::make_unique<btMultiBodyConstraintSolver>();
+      break;
+    case BulletSolver::MlcpDantzig:
+      mlcp_ = std::make_unique<btDantzigSolver>();
+      solver_ = std::make_unique<btMultiBodyMLCPConstraintSolver>(mlcp_.get());
+      break;
+    case BulletSolver::MlcpLemke:
+      mlcp_ = std::make_unique<btLemkeSolver>();
+      solver_ = std::make_unique<btMultiBodyMLCPConstraintSolver>(mlcp_.get());
+      break;
+  }
   world_ = std::make_unique<btMultiBodyDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(),
                                                        collision_config_.get());
   world_->setGravity(btVector3(0, 0, -kGravity_mps2));
   world_->getSolverInfo().m_numIterations = settings.solver_iterations;
+  world_->getSolverInfo().m_leastSquaresResidualThreshold = settings.residual_threshold_m2ps2;
 
   // Ground: the plane z = 0. Its friction is 1 so that the combined
   // coefficient (Bullet multiplies the two) is the wheels' settings.friction.
@@ -57,6 +75,11 @@ BulletWorld::BulletWorld(const std::vector<Obstacle>& obstacles, const BulletSet
 BulletWorld::~BulletWorld() {
   for (auto& body : obstacles_) world_->removeRigidBody(body.get());
   world_->removeRigidBody(ground_.get());
+}
+
+int BulletWorld::mlcp_fallbacks() const {
+  if (!mlcp_) return 0;
+  return static_cast<const btMultiBodyMLCPConstraintSolver&>(*solver_).getNumFallbacks();
 }
 
 void BulletWorld::step() {

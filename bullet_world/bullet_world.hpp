@@ -11,6 +11,8 @@
 #include <btBulletDynamicsCommon.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyMLCPConstraintSolver.h>
+#include <BulletDynamics/MLCPSolvers/btMLCPSolverInterface.h>
 
 #include <memory>
 #include <vector>
@@ -56,6 +58,10 @@ class BulletWorld {
   // Height actually used for obstacle i, m.
   double obstacle_height_m(int i) const { return obstacle_heights_m_[static_cast<size_t>(i)]; }
 
+  // Steps on which the MLCP solver (settings().solver mlcp_*) failed and
+  // Bullet solved the step by PGS instead; 0 for PGS.
+  int mlcp_fallbacks() const;
+
   // One physics step of settings().physics_step_s (exactly one substep, so
   // that joint torques added before it act for the whole step).
   void step();
@@ -65,6 +71,7 @@ class BulletWorld {
   std::unique_ptr<btDefaultCollisionConfiguration> collision_config_;
   std::unique_ptr<btCollisionDispatcher> dispatcher_;
   std::unique_ptr<btDbvtBroadphase> broadphase_;
+  std::unique_ptr<btMLCPSolverInterface> mlcp_;  // the MLCP solver's pivoting method (null for PGS)
   std::unique_ptr<btMultiBodyConstraintSolver> solver_;
   std::unique_ptr<btMultiBodyDynamicsWorld> world_;
   std::unique_ptr<btStaticPlaneShape> ground_shape_;

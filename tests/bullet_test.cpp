@@ -126,6 +126,78 @@ TEST_P(BulletWheelShape, SteadyTurnRadiusAboutTheRearAxle) {
 INSTANTIATE_TEST_SUITE_P(SphereAndCylinder, BulletWheelShape,
                          ::testing::Values(WheelShape::Sphere, WheelShape::Cylinder));
 
+// PGS and Dantzig's MLCP meet the same closed forms: the straight run's speed
+// (effective mass, power balance) and the steady turn's radius b / tan(delta),
+// to the same bounds. Dantzig's solve fails on about half of the steps here
+// (2828 of 5000 on the straight run, 2309 of 5200 on the turn) and Bullet
+// solves those by PGS; checked is that it solves the rest itself.
+class BulletSolverChoice : public ::testing::TestWithParam<BulletSolver> {};
+
+TEST_P(BulletSolverChoice, MeetsTheStraightRunAndSteadyTurnClosedForms) {
+  Scene scene = open_ground_scene(SteeringMode::Ideal);
+  scene.bullet.solver = GetParam();
+  const TricycleParams& p = scene.robot;
+  {
+    BulletPlant plant(scene);
+    const double tau_Nm = 0.5, t_s = 5.0;
+    run(plant, actuation(tau_Nm, 0.0), t_s);
+    const double r1 = p.front_wheel_radius_m;
+    const double M_eff = plant.tricycle().total_mass_kg() + p.I_w1() / (r1 * r1) +
+                         2.0 * p.I_w2() / (p.rear_wheel_radius_m * p.rear_wheel_radius_m);
+    const double v_expected = tau_Nm * t_s / (r1 * M_eff);
+    EXPECT_NEAR(plant.state().velocity_mps.x(), v_expected, 0.01 * v_expected);  // the 1%
+    EXPECT_NEAR(plant.state().velocity_mps.y(), 0.0, 1e-6);
+    EXPECT_LT(plant.world().mlcp_fallbacks(), 5000);  // of 5000 physics steps
+  }
+  {
+    BulletPlant plant(scene);
+    const double delta = 0.2;
+    run(plant, actuation(0.0, delta), 0.2);
+    run(plant, actuation(0.3, delta), 2.0);
+    run(plant, actuation(0.0, delta), 3.0);
+    const PlanarState s = plant.state();
+    const Vec2 v_axle = s.velocity_mps - s.yaw_rate_radps * p.rear_axle_to_cm_m * body_to_world(s.heading_rad).col(1);
+    ASSERT_GT(v_axle.norm(), 0.2);
+    const double expected = p.wheelbase_m / std::tan(delta);
+    EXPECT_NEAR(v_axle.norm() / std::abs(s.yaw_rate_radps), expected, 0.01 * expected);  // the 1%
+    EXPECT_NEAR(s.steer_rad, delta, 1e-6);  // the implicit motor holds delta
+    EXPECT_LT(plant.world().mlcp_fallbacks(), 5200);  // of 5200 physics steps
+  }
+}
+INSTANTIATE_TEST_SUITE_P(PgsAndDantzig, BulletSolverChoice,
+                         ::testing::Values(BulletSolver::Pgs, BulletSolver::MlcpDantzig),
+                         [](const auto& info) { return std::string(bullet_solver_name(info.param)); });
+
+// Lemke's MLCP (Bullet 3.24's btLemkeSolver) does not hold this robot: the
+// frame's speed passes 100 m/s within three physics steps of the start (163
+// m/s at 3 ms on the straight run's torque). The plant's
+// sanity bound on the frame's speed turns that into a numerical fault instead
+// of a trajectory of garbage.
+TEST(BulletPlant, LemkeSolverDivergesIntoANumericalFault) {
+  Scene scene = open_ground_scene(SteeringMode::Ideal);
+  scene.bullet.solver = BulletSolver::MlcpLemke;
+  BulletPlant plant(scene);
+  EXPECT_THROW(run(plant, actuation(0.5, 0.0), 0.1), NumericalFault);
+}
+
+// The residual threshold is Bullet's early exit from the PGS sweeps: one
+// above any squared correction stops after the first sweep, so 50 allowed
+// sweeps then move the robot exactly as one sweep does; at 0 all 50 run and
+// the motion differs.
+TEST(BulletPlant, ResidualThresholdEndsTheSweepsEarly) {
+  const auto position_after_1s = [](int iterations, double threshold_m2ps2) {
+    Scene scene = open_ground_scene(SteeringMode::Ideal);
+    scene.bullet.solver_iterations = iterations;
+    scene.bullet.residual_threshold_m2ps2 = threshold_m2ps2;
+    BulletPlant plant(scene);
+    run(plant, actuation(0.5, 0.2), 1.0);
+    return plant.state().position_m;
+  };
+  const Vec2 one_sweep = position_after_1s(1, 0.0);
+  EXPECT_EQ(position_after_1s(50, 1e30), one_sweep);
+  EXPECT_NE(position_after_1s(50, 0.0), one_sweep);
+}
+
 TEST(BulletPlant, RealisticServoSettlesOnTheCommand) {
   Scene scene = open_ground_scene(SteeringMode::Realistic);
   BulletPlant plant(scene);
@@ -179,7 +251,9 @@ TEST(BulletPlant, SettingsAreReported) {
   BulletPlant plant(scene);
   const nlohmann::json j = plant.settings_json();
   EXPECT_EQ(j.at("physics_step_s").get<double>(), scene.bullet.physics_step_s);
+  EXPECT_EQ(j.at("solver").get<std::string>(), "pgs");
   EXPECT_EQ(j.at("solver_iterations").get<int>(), scene.bullet.solver_iterations);
+  EXPECT_EQ(j.at("residual_threshold_m2ps2").get<double>(), scene.bullet.residual_threshold_m2ps2);
   EXPECT_EQ(j.at("wheel_shape").get<std::string>(), "sphere");
   EXPECT_EQ(j.at("steering_mode").get<std::string>(), "ideal");
   EXPECT_EQ(j.at("friction").get<double>(), scene.bullet.friction);

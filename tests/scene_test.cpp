@@ -301,7 +301,9 @@ void expect_same_scene(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.thesis.position, b.thesis.position);
   EXPECT_EQ(a.exact.substep_s, b.exact.substep_s);
   EXPECT_EQ(a.bullet.physics_step_s, b.bullet.physics_step_s);
+  EXPECT_EQ(a.bullet.solver, b.bullet.solver);
   EXPECT_EQ(a.bullet.solver_iterations, b.bullet.solver_iterations);
+  EXPECT_EQ(a.bullet.residual_threshold_m2ps2, b.bullet.residual_threshold_m2ps2);
   EXPECT_EQ(a.bullet.friction, b.bullet.friction);
   EXPECT_EQ(a.bullet.wheel_shape, b.bullet.wheel_shape);
   EXPECT_EQ(a.bullet.cm_height_m, b.bullet.cm_height_m);
@@ -334,7 +336,8 @@ TEST(SceneToml, NonDefaultValuesRoundTrip) {
       replace_line(kGood, 1, "name = \"odd \\\"name\\\"\"\ndescription = \"line one\\nline two\"") +
           "[thesis]\nposition_integration = \"literal_body\"\n"
           "[exact]\nsubstep_s = 0.0005\n"
-          "[bullet]\nphysics_step_s = 0.002\nsolver_iterations = 80\nfriction = 0.7\nwheel_shape = \"cylinder\"\n"
+          "[bullet]\nphysics_step_s = 0.002\nsolver = \"mlcp_lemke\"\nsolver_iterations = 80\n"
+          "residual_threshold_m2ps2 = 1.5e-7\nfriction = 0.7\nwheel_shape = \"cylinder\"\n"
           "cm_height_m = 0.21\nobstacle_height_m = 1.25\n"
           "[sensor]\nkind = \"raycast\"\nrays = 72\nrange_m = 3.3\nnoise_std_m = 0.01\nseed = 42\n"
           "[robot]\nframe_mass_kg = 21.3\nfront_wheel_steer_inertia_kgm2 = 0.00123\n"

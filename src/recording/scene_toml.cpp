@@ -85,7 +85,9 @@ std::string scene_to_toml(const Scene& s) {
 
   o << "\n[bullet]\n";
   o << "physics_step_s = " << f(s.bullet.physics_step_s) << "\n";
+  o << "solver = \"" << bullet_solver_name(s.bullet.solver) << "\"\n";
   o << "solver_iterations = " << s.bullet.solver_iterations << "\n";
+  o << "residual_threshold_m2ps2 = " << f(s.bullet.residual_threshold_m2ps2) << "\n";
   o << "friction = " << f(s.bullet.friction) << "\n";
   o << "wheel_shape = " << (s.bullet.wheel_shape == WheelShape::Sphere ? "\"sphere\"" : "\"cylinder\"") << "\n";
   o << "cm_height_m = " << f(s.bullet.cm_height_m) << "\n";

@@ -104,7 +104,9 @@ nlohmann::json plant_settings_json(const std::string& name, const Scene& scene) 
   }
   if (name == "bullet") {
     j["bullet"] = {{"physics_step_s", scene.bullet.physics_step_s},
+                   {"solver", bullet_solver_name(scene.bullet.solver)},
                    {"solver_iterations", scene.bullet.solver_iterations},
+                   {"residual_threshold_m2ps2", scene.bullet.residual_threshold_m2ps2},
                    {"friction", scene.bullet.friction},
                    {"wheel_shape", scene.bullet.wheel_shape == WheelShape::Sphere ? "sphere" : "cylinder"},
                    {"cm_height_m", scene.bullet.cm_height_m},

@@ -223,6 +223,9 @@ std::optional<SceneIssue> find_issue(const Scene& s) {
   if (s.bullet.solver_iterations < 1 || s.bullet.solver_iterations > kMaxSolverIterations)
     return issue("bullet.solver_iterations", "expected an integer in [1, " + std::to_string(kMaxSolverIterations) +
                                                  "], got " + std::to_string(s.bullet.solver_iterations));
+  if (!non_negative(s.bullet.residual_threshold_m2ps2))
+    return issue("bullet.residual_threshold_m2ps2",
+                 "expected a squared velocity >= 0, got " + format_number(s.bullet.residual_threshold_m2ps2));
   if (!non_negative(s.bullet.friction))
     return issue("bullet.friction", "expected a coefficient >= 0, got " + format_number(s.bullet.friction));
   if (!positive(s.bullet.cm_height_m))
@@ -474,10 +477,13 @@ Scene read_scene(const toml::table& root, const std::string& file, const std::st
   // [bullet] before [[obstacles]]: obstacles without height_m take
   // bullet.obstacle_height_m.
   if (auto t = r.table(root, "", "bullet")) {
-    r.check_keys(*t, "bullet", {"physics_step_s", "solver_iterations", "friction", "wheel_shape", "cm_height_m",
-                                "obstacle_height_m"});
+    r.check_keys(*t, "bullet", {"physics_step_s", "solver", "solver_iterations", "residual_threshold_m2ps2",
+                                "friction", "wheel_shape", "cm_height_m", "obstacle_height_m"});
     if (auto v = r.number(*t, "bullet", "physics_step_s")) s.bullet.physics_step_s = *v;
+    if (auto c = r.choice(*t, "bullet", "solver", {"pgs", "mlcp_dantzig", "mlcp_lemke"}))
+      s.bullet.solver = std::array{BulletSolver::Pgs, BulletSolver::MlcpDantzig, BulletSolver::MlcpLemke}[*c];
     if (auto v = r.integer(*t, "bullet", "solver_iterations", 1)) s.bullet.solver_iterations = static_cast<int>(*v);
+    if (auto v = r.number(*t, "bullet", "residual_threshold_m2ps2")) s.bullet.residual_threshold_m2ps2 = *v;
     if (auto v = r.number(*t, "bullet", "friction")) s.bullet.friction = *v;
     if (auto c = r.choice(*t, "bullet", "wheel_shape", {"sphere", "cylinder"}))
       s.bullet.wheel_shape = *c == 0 ? WheelShape::Sphere : WheelShape::Cylinder;

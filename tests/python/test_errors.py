@@ -47,7 +47,11 @@ def test_set_errors_name_the_scene_and_key_and_leave_it_unchanged():
     assert str(e.value).startswith(path + ": goal.position_m")
     with pytest.raises(TypeError):
         scene.set("goal.tolerance_m", object())
+    with pytest.raises(trike.InputError, match=r"bullet\.solver: expected one of pgs, mlcp_dantzig, mlcp_lemke"):
+        scene.set("bullet.solver", "lemke")
     assert scene.to_toml() == before
+    scene.set("bullet.solver", "mlcp_dantzig")
+    assert scene.get("bullet.solver") == "mlcp_dantzig"
 
 
 def test_unknown_plant_and_key():
