@@ -12,7 +12,9 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
+#include <string>
 #include <numbers>
 #include <vector>
 
@@ -74,12 +76,11 @@ const std::vector<Actuation>& recorded_commands() {
 // only what any driver must do (the drive torque, the servo motor's ramped
 // target) and stepSimulation; no state readout, no contact readout, no
 // sensing, no controller.
-void BM_BulletBareStep(benchmark::State& state) {
-  const Scene scene = bench_scene();
+void bare_steps(benchmark::State& state, const Scene& scene) {
   const std::vector<Actuation>& commands = recorded_commands();
   const int substeps = static_cast<int>(std::lround(kControlPeriod_s / scene.bullet.physics_step_s));
   std::unique_ptr<BulletPlant> plant;
-  long long step = 0;
+  long long step = 0, fallbacks = 0;
   const long long steps_per_run = static_cast<long long>(commands.size()) * substeps;
   for (auto _ : state) {
     const long long in_run = step % steps_per_run;
@@ -96,12 +97,62 @@ void BM_BulletBareStep(benchmark::State& state) {
     plant->tricycle().body().addJointTorque(tricycle_link::front_wheel, commands[period].drive_torque_Nm);
     plant->world().step();
     ++step;
+    if (step % steps_per_run == 0) fallbacks += plant->world().mlcp_fallbacks();
   }
+  if (plant && step % steps_per_run != 0) fallbacks += plant->world().mlcp_fallbacks();
   state.counters["us_per_physics_step"] =
       benchmark::Counter(static_cast<double>(state.iterations()) * 1e-6, benchmark::Counter::kIsRate |
                                                                              benchmark::Counter::kInvert);
+  // CPU per simulated millisecond: what a step size changes (a 2 ms step
+  // costs one step where 0.5 ms costs four).
+  state.counters["us_per_simulated_ms"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * scene.bullet.physics_step_s * 1e-3,
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["mlcp_fallbacks_per_step"] = static_cast<double>(fallbacks) / static_cast<double>(state.iterations());
 }
+
+void BM_BulletBareStep(benchmark::State& state) { bare_steps(state, bench_scene()); }
 BENCHMARK(BM_BulletBareStep);
+
+// The bare step under each solver setting of the accuracy/cost study
+// (tools/bullet_solver_study.py): PGS at 5-200 sweeps, PGS with a residual
+// threshold, the MLCP solvers, each at physics steps of 0.5, 1 and 2 ms.
+// Named solver/iterations/threshold/step, e.g. pgs/it50/thr0/h1ms.
+struct SolverSetting {
+  BulletSolver solver;
+  int iterations;
+  double threshold_m2ps2;
+  double step_s;
+};
+std::vector<SolverSetting> study_settings() {
+  std::vector<SolverSetting> out;
+  for (double h : {0.0005, 0.001, 0.002}) {
+    for (int it : {5, 10, 20, 30, 50, 100, 200}) out.push_back({BulletSolver::Pgs, it, 0.0, h});
+    for (double thr : {1e-6, 1e-8, 1e-10}) out.push_back({BulletSolver::Pgs, 200, thr, h});
+    out.push_back({BulletSolver::MlcpDantzig, 50, 0.0, h});
+    out.push_back({BulletSolver::MlcpLemke, 50, 0.0, h});
+  }
+  return out;
+}
+[[maybe_unused]] const bool kSolverBenchmarksRegistered = [] {
+  for (const SolverSetting& c : study_settings()) {
+    char threshold[32];
+    std::snprintf(threshold, sizeof threshold, "%g", c.threshold_m2ps2);
+    char step[32];
+    std::snprintf(step, sizeof step, "%g", c.step_s * 1e3);
+    const std::string name = std::string("BM_BulletSolverStep/") + bullet_solver_name(c.solver) + "/it" +
+                             std::to_string(c.iterations) + "/thr" + threshold + "/h" + step + "ms";
+    benchmark::RegisterBenchmark(name.c_str(), [c](benchmark::State& state) {
+      Scene scene = bench_scene();
+      scene.bullet.solver = c.solver;
+      scene.bullet.solver_iterations = c.iterations;
+      scene.bullet.residual_threshold_m2ps2 = c.threshold_m2ps2;
+      scene.bullet.physics_step_s = c.step_s;
+      bare_steps(state, scene);
+    });
+  }
+  return true;
+}();
 
 // One MuJoCo physics step of the bench scene exported as MJCF (its four
 // obstacles static cylinders, the wheels one sphere each, so three wheel
