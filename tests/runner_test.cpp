@@ -16,7 +16,10 @@
 #include <sstream>
 
 #include "model/numerical_fault.hpp"
+#include "recording/atomic_file.hpp"
+#include "recording/run_dir.hpp"
 #include "recording/trajectory_csv.hpp"
+#include "runner/compare.hpp"
 #include "runner/exact_sensor.hpp"
 #include "runner/runner.hpp"
 #include "scene/scene_loader.hpp"
@@ -484,6 +487,73 @@ TEST(TrajectoryCsv, HeaderIsTheSharedFormatThenSortedExtras) {
   EXPECT_EQ(csv.find("nan"), std::string::npos);
   const std::string row_a = csv.substr(csv.find('\n') + 1, csv.find('\n', csv.find('\n') + 1) - csv.find('\n') - 1);
   EXPECT_EQ(row_a.substr(row_a.size() - 3), ",,1");
+}
+
+// The comparison metrics by hand: rows pair while their times agree, the
+// heading difference goes the short way round, and a difference is the run
+// minus its reference.
+TEST(CompareMetrics, PathDeviationByHand) {
+  PathSamples run{{0.0, 0.1, 0.2, 0.3}, {0.0, 3.0, 1.0, 9.0}, {0.0, 4.0, 0.0, 9.0}, {3.1, 0.0, 0.0, 0.0},
+                  {1.0, 2.0, 2.0, 0.0}};
+  PathSamples reference{{0.0, 0.1, 0.2, 0.35}, {0.0, 0.0, 0.0, 0.0}, {0.0, 0.0, 0.0, 0.0}, {-3.1, 0.0, 0.0, 0.0},
+                        {1.0, 0.0, 2.0, 0.0}};
+  const PathDeviation d = path_deviation(run, reference);
+  EXPECT_EQ(d.aligned_rows, 3u);  // t = 0.3 vs 0.35: not the same period
+  EXPECT_DOUBLE_EQ(*d.position_max_m, 5.0);
+  EXPECT_DOUBLE_EQ(*d.position_final_m, 1.0);
+  EXPECT_DOUBLE_EQ(d.position_rms_m, std::sqrt((0.0 + 25.0 + 1.0) / 3.0));
+  // 3.1 - (-3.1) = 6.2 rad is 6.2 - 2 pi the short way (the wrap is exact; the
+  // tolerance is the round-off of the RMS square root, a few ulp of 0.05 rad).
+  EXPECT_NEAR(*d.heading_rms_rad, std::abs(6.2 - 2.0 * std::numbers::pi) / std::sqrt(3.0), 1e-15);
+  EXPECT_DOUBLE_EQ(*d.drive_torque_rms_difference_Nm, 2.0 / std::sqrt(3.0));
+  EXPECT_DOUBLE_EQ(*reach_time_difference_s(12.0, 10.0), 2.0);  // reached 2 s after the reference
+  EXPECT_FALSE(reach_time_difference_s(12.0, std::nullopt));
+  // Positions only (a recorded trajectory read for its CM): no heading or torque metrics.
+  run.heading_rad.clear();
+  run.drive_torque_Nm.clear();
+  EXPECT_FALSE(path_deviation(run, reference).heading_rms_rad);
+  EXPECT_FALSE(path_deviation(run, reference).drive_torque_rms_difference_Nm);
+}
+
+// The one way trike writes a file: the target is replaced only by commit(),
+// and an AtomicFile dropped without it leaves neither a temporary nor a
+// change to the target.
+TEST(AtomicFile, ReplacesTheTargetOnlyOnCommitAndLeavesNoTemporary) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "trike_runner_test_atomic";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path target = dir / "out.txt";
+  write_file_atomically(target.string(), "first");
+  {
+    AtomicFile file(target);
+    EXPECT_EQ(file.temporary().parent_path(), target.parent_path());  // a rename within one directory
+    std::ofstream(file.temporary()) << "second";
+  }  // dropped: an error on the way
+  EXPECT_EQ(test::read_text(target), "first");
+  {
+    AtomicFile file(target);
+    std::ofstream(file.temporary()) << "third";
+    file.commit();
+  }
+  EXPECT_EQ(test::read_text(target), "third");
+  copy_file_atomically(target, dir / "copy.txt");
+  EXPECT_EQ(test::read_text(dir / "copy.txt"), "third");
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"copy.txt", "out.txt"}));
+  // A temporary that cannot be renamed (the target is a non-empty directory):
+  // the error names both paths and the temporary is gone.
+  fs::create_directories(dir / "busy" / "inside");
+  try {
+    write_file_atomically((dir / "busy").string(), "x");
+    ADD_FAILURE() << "renaming over a non-empty directory succeeded";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot rename"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(temporary_path(dir / "busy")));
+  fs::remove_all(dir);
 }
 
 TEST(RunDir, WritesTheThreeFilesAtomicallyWithTheSummaryKeys) {
