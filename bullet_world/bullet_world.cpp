@@ -23,9 +23,7 @@ BulletWorld::BulletWorld(const std::vector<Obstacle>& obstacles, const BulletSet
   dispatcher_ = std::make_unique<btCollisionDispatcher>(collision_config_.get());
   broadphase_ = std::make_unique<btDbvtBroadphase>();
   switch (settings.solver) {
-    case BulletSolver::Pgs:
-      solver_ = std::make_unique<btMultiBodyConstraintSolver>();
-      break;
+    case BulletSolver::Pgs: solver_ = std::make_unique<btMultiBodyConstraintSolver>(); break;
     case BulletSolver::MlcpDantzig:
       mlcp_ = std::make_unique<btDantzigSolver>();
       solver_ = std::make_unique<btMultiBodyMLCPConstraintSolver>(mlcp_.get());

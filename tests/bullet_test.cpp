@@ -160,7 +160,7 @@ TEST_P(BulletSolverChoice, MeetsTheStraightRunAndSteadyTurnClosedForms) {
     ASSERT_GT(v_axle.norm(), 0.2);
     const double expected = p.wheelbase_m / std::tan(delta);
     EXPECT_NEAR(v_axle.norm() / std::abs(s.yaw_rate_radps), expected, 0.01 * expected);  // the 1%
-    EXPECT_NEAR(s.steer_rad, delta, 1e-6);  // the implicit motor holds delta
+    EXPECT_NEAR(s.steer_rad, delta, 1e-6);            // the implicit motor holds delta
     EXPECT_LT(plant.world().mlcp_fallbacks(), 5200);  // of 5200 physics steps
   }
 }

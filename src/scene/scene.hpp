@@ -46,7 +46,7 @@ inline const char* bullet_solver_name(BulletSolver s) {
 struct BulletSettings {
   double physics_step_s = 0.001;
   BulletSolver solver = BulletSolver::Pgs;
-  int solver_iterations = 50;      // PGS sweeps per step (MLCP: only if it falls back to PGS)
+  int solver_iterations = 50;  // PGS sweeps per step (MLCP: only if it falls back to PGS)
   // PGS stops after a sweep whose largest squared constraint-velocity
   // correction is at most this, (m/s)^2 (rad/s for the steering motor's row):
   // Bullet's m_leastSquaresResidualThreshold. 0: every sweep runs.

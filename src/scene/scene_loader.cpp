@@ -477,8 +477,9 @@ Scene read_scene(const toml::table& root, const std::string& file, const std::st
   // [bullet] before [[obstacles]]: obstacles without height_m take
   // bullet.obstacle_height_m.
   if (auto t = r.table(root, "", "bullet")) {
-    r.check_keys(*t, "bullet", {"physics_step_s", "solver", "solver_iterations", "residual_threshold_m2ps2",
-                                "friction", "wheel_shape", "cm_height_m", "obstacle_height_m"});
+    r.check_keys(*t, "bullet",
+                 {"physics_step_s", "solver", "solver_iterations", "residual_threshold_m2ps2", "friction",
+                  "wheel_shape", "cm_height_m", "obstacle_height_m"});
     if (auto v = r.number(*t, "bullet", "physics_step_s")) s.bullet.physics_step_s = *v;
     if (auto c = r.choice(*t, "bullet", "solver", {"pgs", "mlcp_dantzig", "mlcp_lemke"}))
       s.bullet.solver = std::array{BulletSolver::Pgs, BulletSolver::MlcpDantzig, BulletSolver::MlcpLemke}[*c];

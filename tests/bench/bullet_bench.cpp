@@ -105,9 +105,9 @@ void bare_steps(benchmark::State& state, const Scene& scene) {
                                                                              benchmark::Counter::kInvert);
   // CPU per simulated millisecond: what a step size changes (a 2 ms step
   // costs one step where 0.5 ms costs four).
-  state.counters["us_per_simulated_ms"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * scene.bullet.physics_step_s * 1e-3,
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["us_per_simulated_ms"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * scene.bullet.physics_step_s * 1e-3,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["mlcp_fallbacks_per_step"] = static_cast<double>(fallbacks) / static_cast<double>(state.iterations());
 }
 
