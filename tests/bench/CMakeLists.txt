@@ -1,8 +1,15 @@
 find_package(benchmark REQUIRED)
 
 # Exact analytic plant and reference dynamics: cost per control period and per evaluation.
+# Beside them, the thesis loop in C, single precision, with the printed
+# loop's arithmetic (thesis_loop_c_baseline.c): the baseline of the thesis
+# loop's ratio, compiled at -O2 whatever the build type.
+add_library(trike_bench_thesis_loop_c STATIC thesis_loop_c_baseline.c)
+target_compile_options(trike_bench_thesis_loop_c PRIVATE -O2)
+target_link_libraries(trike_bench_thesis_loop_c PRIVATE trike_warnings m)
 add_executable(trike_bench_model model_bench.cpp)
-target_link_libraries(trike_bench_model PRIVATE trike_controller benchmark::benchmark trike_warnings)
+target_link_libraries(trike_bench_model PRIVATE trike_controller trike_bench_thesis_loop_c benchmark::benchmark
+                      trike_warnings)
 
 # Bullet plant: bare physics step vs closed loop, cost per ray; and one
 # MuJoCo step of the exported MJCF beside Bullet's (skipped, saying why,

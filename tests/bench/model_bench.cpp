@@ -12,6 +12,7 @@
 #include "model/exact_plant.hpp"
 #include "model/reference_dynamics.hpp"
 #include "model/thesis_dynamics.hpp"
+#include "thesis_loop_c_baseline.h"
 
 namespace trike {
 namespace {
@@ -78,29 +79,47 @@ void BM_ThesisBlockB(benchmark::State& state) {
 }
 BENCHMARK(BM_ThesisBlockB);
 
-// One period of the thesis loop with its controller, as the runner drives
-// it (Fig. 5.1b: realistic servo, no obstacle): controller.update (impedance,
-// Block A, Block B) plus ThesisPlant::advance (servo, Block B, Block C,
-// forkin). Appendix D's own loop, compiled as printed in single precision,
-// takes about 190 ns per step on these machines; the run restarts at the
-// goal so that every iteration is a moving robot.
-void BM_ThesisLoopStep(benchmark::State& state) {
-  const TricycleParams p;
+// The scene of both thesis-loop benchmarks: Fig. 5.1b (I(1,1) to D(10,10),
+// theta(0) = 0, realistic servo k_s = 0.5, K = 1.5 N/m critically damped,
+// no obstacle), restarted after 60 s, before the robot settles at D, so that
+// every period is a moving robot.
+constexpr int kThesisLoopRestartPeriods = 6000;
+constexpr double kThesisStiffness_N_per_m = 1.5;
+const double kThesisDamping_Ns_per_m = 2.0 * std::sqrt(1.5 * 20.0);  // 2 sqrt(K m): critical
+
+struct ThesisLoopSetup {
+  TricycleParams robot;
   SteeringServoParams servo;
-  servo.stiffness_Nm_per_rad = 0.5;
-  ControllerParams cp;
-  cp.attraction.stiffness_N_per_m = 1.5;
-  cp.attraction.damping_Ns_per_m = 2.0 * std::sqrt(1.5 * 20.0);
+  ControllerParams control;
+  ThesisLoopSetup() {
+    servo.stiffness_Nm_per_rad = 0.5;
+    control.attraction.stiffness_N_per_m = kThesisStiffness_N_per_m;
+    control.attraction.damping_Ns_per_m = kThesisDamping_Ns_per_m;
+  }
+};
+
+void start_c_loop(thesis_c_loop& loop) {
+  thesis_c_loop_init(&loop, static_cast<float>(kThesisStiffness_N_per_m), static_cast<float>(kThesisDamping_Ns_per_m),
+                     0.5f, 0.01f, 1.0f, 1.0f, 0.0f, 10.0f, 10.0f);
+}
+
+// One period of the thesis loop with its controller, as the runner drives
+// it: controller.update (impedance, Block A, Block B at the measured delta,
+// the feasible split) plus ThesisPlant::advance (servo, Block B at the new
+// delta, Block C, forkin, integration). BM_ThesisLoopC beside it is its
+// baseline.
+void BM_ThesisLoopStep(benchmark::State& state) {
+  const ThesisLoopSetup setup;
   const std::vector<SensedPoint> no_obstacles;
-  auto plant = std::make_unique<ThesisPlant>(p, servo, ThesisLoopOptions{}, Vec2(1.0, 1.0), 0.0);
-  ThesisController controller(p, cp);
+  auto plant = std::make_unique<ThesisPlant>(setup.robot, setup.servo, ThesisLoopOptions{}, Vec2(1.0, 1.0), 0.0);
+  ThesisController controller(setup.robot, setup.control);
   int step = 0;
   for (auto _ : state) {
     const ControlOutput u = controller.update(plant->state(), no_obstacles);
     benchmark::DoNotOptimize(plant->advance(u, 0.01));
-    if (++step == 6000) {  // 60 s: restart before the robot settles at D
+    if (++step == kThesisLoopRestartPeriods) {
       state.PauseTiming();
-      plant = std::make_unique<ThesisPlant>(p, servo, ThesisLoopOptions{}, Vec2(1.0, 1.0), 0.0);
+      plant = std::make_unique<ThesisPlant>(setup.robot, setup.servo, ThesisLoopOptions{}, Vec2(1.0, 1.0), 0.0);
       controller.reset();
       step = 0;
       state.ResumeTiming();
@@ -108,6 +127,44 @@ void BM_ThesisLoopStep(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ThesisLoopStep);
+
+// The same loop in C, single precision, with the arithmetic of Appendix D's
+// printed loop (thesis_loop_c_baseline.c): the yardstick of BM_ThesisLoopStep.
+// Counter gap_to_trike_m: after 30 s, the distance between its position and
+// trike's thesis loop's with the printed body-frame position update
+// (LiteralBody) — that it computes the same loop, to single precision.
+void BM_ThesisLoopC(benchmark::State& state) {
+  double gap_m = 0.0;
+  {
+    const ThesisLoopSetup setup;
+    ThesisLoopOptions literal;
+    literal.position = ThesisPositionIntegration::LiteralBody;
+    ThesisPlant plant(setup.robot, setup.servo, literal, Vec2(1.0, 1.0), 0.0);
+    ThesisController controller(setup.robot, setup.control);
+    thesis_c_loop loop;
+    start_c_loop(loop);
+    for (int k = 0; k < 3000; ++k) {
+      plant.advance(controller.update(plant.state(), {}), 0.01);
+      thesis_c_loop_period(&loop);
+    }
+    gap_m = (plant.state().position_m - Vec2(loop.position_m[0], loop.position_m[1])).norm();
+  }
+  thesis_c_loop loop;
+  start_c_loop(loop);
+  int step = 0;
+  for (auto _ : state) {
+    thesis_c_loop_period(&loop);
+    benchmark::DoNotOptimize(loop);
+    if (++step == kThesisLoopRestartPeriods) {
+      state.PauseTiming();
+      start_c_loop(loop);
+      step = 0;
+      state.ResumeTiming();
+    }
+  }
+  state.counters["gap_to_trike_m"] = gap_m;
+}
+BENCHMARK(BM_ThesisLoopC);
 
 }  // namespace
 }  // namespace trike
