@@ -10,7 +10,7 @@
 namespace trike {
 
 ThesisController::ThesisController(const TricycleParams& robot, const ControllerParams& params)
-    : robot_(robot), params_(params) {}
+    : robot_(robot), params_(params), dynamics_(robot) {}
 
 void ThesisController::reset() { previous_accel_body_mps2_ = Vec2::Zero(); }
 
@@ -47,6 +47,11 @@ ControlOutput ThesisController::update(const PlanarState& measured, const std::v
   const Eigen::Matrix2d R = body_to_world(measured.heading_rad);
   const double virtual_mass_kg = robot_.frame_mass_kg;  // TRAJ.C: kp/M, kv/M
   const bool curvature = params_.law.law == ControlLaw::Curvature;
+  // What the laws and the split read of the measured state, computed once:
+  // the body-frame velocity (measured.body_velocity_mps(), bit for bit) and
+  // delta's sine and cosine.
+  const Vec2 v_body_measured = R.transpose() * measured.velocity_mps;
+  const SinCos steer(measured.steer_rad);
 
   // Velocity handed to Block A and damped by the impedance (header comment).
   // The curvature law damps the measured velocity: it has no a dt_c carry.
@@ -68,9 +73,10 @@ ControlOutput ThesisController::update(const PlanarState& measured, const std::v
   }
 
   // The split of the command at the measured state (model/feasible_accel.hpp).
-  const FeasibleAccelLine line = feasible_accel_line(robot_, measured);
+  out.rolling_speed_mps = rolling_speed_from_velocity(robot_, steer, v_body_measured);
+  const FeasibleAccelLine line =
+      feasible_accel_line(robot_, steer, measured.steer_rate_radps, out.rolling_speed_mps);
   const AccelSplit split = split_accel(line, out.accel_cmd_body_mps2);
-  out.rolling_speed_mps = rolling_speed_from_velocity(robot_, measured.steer_rad, measured.body_velocity_mps());
   out.accel_feasible_body_mps2 = split.feasible_body_mps2;
   out.accel_feasible_world_mps2 = R * split.feasible_body_mps2;
 
@@ -79,17 +85,17 @@ ControlOutput ThesisController::update(const PlanarState& measured, const std::v
     out.block_a = inverse_kinematics(robot_, R.transpose() * v);
     out.actuation.steer_cmd_rad = out.block_a.steer_rad;
 
-    // Block B: drive torque at the measured steering angle.
+    // Block B: drive torque at the measured steering angle; its system,
+    // prepared once, also gives the feasible part's.
     out.block_b_accel_body_mps2 = params_.law.block_b_accel == BlockBAccel::Command ? out.accel_cmd_body_mps2
                                                                                      : out.accel_feasible_body_mps2;
-    out.block_b = thesis_inverse_dynamics(
-        robot_, {out.block_b_accel_body_mps2, out.block_a.omega2_radps, out.block_a.yaw_rate_radps, measured.steer_rad});
+    const ThesisBlockBSystem system =
+        dynamics_.block_b_system(out.block_a.omega2_radps, out.block_a.yaw_rate_radps, steer);
+    out.block_b = dynamics_.block_b(system, out.block_b_accel_body_mps2);
     require_solved(out.block_b, measured.steer_rad);
-    out.block_b_feasible =
-        params_.law.block_b_accel == BlockBAccel::Feasible
-            ? out.block_b
-            : thesis_inverse_dynamics(robot_, {out.accel_feasible_body_mps2, out.block_a.omega2_radps,
-                                               out.block_a.yaw_rate_radps, measured.steer_rad});
+    out.block_b_feasible = params_.law.block_b_accel == BlockBAccel::Feasible
+                               ? out.block_b
+                               : dynamics_.block_b(system, out.accel_feasible_body_mps2);
     out.actuation.drive_torque_Nm = out.block_b.drive_torque_Nm;
     previous_accel_body_mps2_ = out.accel_cmd_body_mps2;
     return out;
@@ -97,7 +103,7 @@ ControlOutput ThesisController::update(const PlanarState& measured, const std::v
 
   // Curvature law (control_law.hpp). Block A of the measured velocity gives
   // Block B its omega_2 and theta-dot; the steering command is the curvature's.
-  const Vec2 v_body = measured.body_velocity_mps();
+  const Vec2& v_body = v_body_measured;
   out.block_a = inverse_kinematics(robot_, v_body);
   out.actuation.steer_cmd_rad = curvature_steer_command(robot_, params_.law, out.accel_cmd_body_mps2, v_body.x(),
                                                         out.rolling_speed_mps);
@@ -107,8 +113,8 @@ ControlOutput ThesisController::update(const PlanarState& measured, const std::v
   if (out.rolling_speed_mps < params_.law.speed_floor_mps && out.accel_cmd_body_mps2.norm() > kNegligibleAccel_mps2)
     rolling_accel = std::max(rolling_accel, params_.law.creep_accel_mps2);
   out.block_b_accel_body_mps2 = line.offset_mps2 + rolling_accel * line.direction;
-  out.block_b = thesis_inverse_dynamics(
-      robot_, {out.block_b_accel_body_mps2, out.block_a.omega2_radps, out.block_a.yaw_rate_radps, measured.steer_rad});
+  out.block_b = dynamics_.block_b(
+      dynamics_.block_b_system(out.block_a.omega2_radps, out.block_a.yaw_rate_radps, steer), out.block_b_accel_body_mps2);
   require_solved(out.block_b, measured.steer_rad);
   out.block_b_feasible = out.block_b;
   out.actuation.drive_torque_Nm = out.block_b.drive_torque_Nm;

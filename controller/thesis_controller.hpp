@@ -99,6 +99,7 @@ class ThesisController {
  private:
   TricycleParams robot_;
   ControllerParams params_;
+  ThesisDynamics dynamics_;  // Block B with robot_'s constants, computed once
   Vec2 previous_accel_body_mps2_ = Vec2::Zero();
 };
 

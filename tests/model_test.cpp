@@ -201,6 +201,34 @@ TEST(BlockB, ConstantSteerTurnHandWorked) {
   }
 }
 
+// The loop prepares Block B's system once per state and solves it for several
+// accelerations (the controller's command and its feasible part). Each solve
+// must be, bit for bit, Block B evaluated afresh at that acceleration (the
+// regression runs depend on it), and Block B's affinity in a (eq. 3.56 is
+// linear, its right-hand side affine in m a) must show between the solves.
+TEST(BlockB, OnePreparedSystemSolvesEveryAccelerationAsAFreshCall) {
+  const TricycleParams p;
+  const ThesisDynamics dynamics(p);
+  for (double delta : {-1.2, -0.3, 0.0, 0.7, 1.4}) {
+    const double omega2 = 9.0, w = 0.8;
+    const ThesisBlockBSystem system = dynamics.block_b_system(omega2, w, SinCos(delta));
+    const Vec2 a0(0.3, -0.2), a1(-0.5, 0.9);
+    const ThesisInverseDynamicsOutput s0 = dynamics.block_b(system, a0), s1 = dynamics.block_b(system, a1),
+                                      mid = dynamics.block_b(system, 0.5 * (a0 + a1));
+    const ThesisInverseDynamicsOutput f0 = thesis_inverse_dynamics(p, {a0, omega2, w, delta}),
+                                      f1 = thesis_inverse_dynamics(p, {a1, omega2, w, delta});
+    ASSERT_TRUE(s0.solved && s1.solved && f0.solved && f1.solved);
+    EXPECT_EQ(s0.drive_torque_Nm, f0.drive_torque_Nm) << "delta " << delta;
+    EXPECT_EQ(s1.drive_torque_Nm, f1.drive_torque_Nm) << "delta " << delta;
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_EQ(s0.forces.reaction_N[i], f0.forces.reaction_N[i]) << "delta " << delta << " wheel " << i;
+      EXPECT_EQ(s1.forces.friction_N[i], f1.forces.friction_N[i]) << "delta " << delta << " wheel " << i;
+    }
+    EXPECT_TRUE(Near(mid.drive_torque_Nm, 0.5 * (s0.drive_torque_Nm + s1.drive_torque_Nm), kRoundOff, kRoundOff))
+        << "delta " << delta;
+  }
+}
+
 TEST(TricycleParams, DerivedInertiasFollowAppendixD) {
   const TricycleParams p;
   EXPECT_DOUBLE_EQ(p.I_cm(), 0.5 * 20.0 * (0.4 / 3.0) * (0.4 / 3.0));

@@ -5,26 +5,35 @@
 namespace trike {
 
 namespace {
-Vec2 rolling_direction(const TricycleParams& p, double steer_rad) {
+Vec2 rolling_direction(const TricycleParams& p, const SinCos& steer) {
   const double c_over_b = p.rear_axle_to_cm_m / p.wheelbase_m;
-  return Vec2(std::cos(steer_rad), c_over_b * std::sin(steer_rad));
+  return Vec2(steer.cos, c_over_b * steer.sin);
 }
 }  // namespace
 
-FeasibleAccelLine feasible_accel_line(const TricycleParams& p, double steer_rad, double steer_rate_radps,
+FeasibleAccelLine feasible_accel_line(const TricycleParams& p, const SinCos& steer, double steer_rate_radps,
                                       double rolling_speed_mps) {
   const double b = p.wheelbase_m, c = p.rear_axle_to_cm_m;
-  const double sd = std::sin(steer_rad), cd = std::cos(steer_rad);
+  const double sd = steer.sin, cd = steer.cos;
   const double u = rolling_speed_mps, dd = steer_rate_radps;
   FeasibleAccelLine line;
-  line.direction = rolling_direction(p, steer_rad);
+  line.direction = rolling_direction(p, steer);
   line.offset_mps2 = Vec2(-u * dd * sd - (c / (b * b)) * u * u * sd * sd, (c / b) * u * dd * cd + u * u * sd * cd / b);
   return line;
 }
 
-double rolling_speed_from_velocity(const TricycleParams& p, double steer_rad, const Vec2& body_velocity_mps) {
-  const Vec2 e = rolling_direction(p, steer_rad);
+FeasibleAccelLine feasible_accel_line(const TricycleParams& p, double steer_rad, double steer_rate_radps,
+                                      double rolling_speed_mps) {
+  return feasible_accel_line(p, SinCos(steer_rad), steer_rate_radps, rolling_speed_mps);
+}
+
+double rolling_speed_from_velocity(const TricycleParams& p, const SinCos& steer, const Vec2& body_velocity_mps) {
+  const Vec2 e = rolling_direction(p, steer);
   return e.dot(body_velocity_mps) / e.squaredNorm();
+}
+
+double rolling_speed_from_velocity(const TricycleParams& p, double steer_rad, const Vec2& body_velocity_mps) {
+  return rolling_speed_from_velocity(p, SinCos(steer_rad), body_velocity_mps);
 }
 
 FeasibleAccelLine feasible_accel_line(const TricycleParams& p, const PlanarState& measured) {

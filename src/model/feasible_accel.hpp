@@ -25,6 +25,7 @@
 // cos^2 delta + (c/b)^2 sin^2 delta >= (c/b)^2 > 0, so the projection always exists.
 
 #include "model/planar_state.hpp"
+#include "model/sin_cos.hpp"
 #include "model/tricycle_params.hpp"
 
 namespace trike {
@@ -43,6 +44,12 @@ FeasibleAccelLine feasible_accel_line(const TricycleParams& p, double steer_rad,
 // r_w1 omega_1 when the velocity satisfies the rolling constraints (exact and
 // thesis plants); on an engine it discards the small slip velocity normal to e.
 double rolling_speed_from_velocity(const TricycleParams& p, double steer_rad, const Vec2& body_velocity_mps);
+
+// The same two with delta's sine and cosine taken once by the caller (the
+// controller evaluates both, and Block B, at the measured delta).
+FeasibleAccelLine feasible_accel_line(const TricycleParams& p, const SinCos& steer, double steer_rate_radps,
+                                      double rolling_speed_mps);
+double rolling_speed_from_velocity(const TricycleParams& p, const SinCos& steer, const Vec2& body_velocity_mps);
 
 // The line at a measured planar state (u from its velocity, as above).
 FeasibleAccelLine feasible_accel_line(const TricycleParams& p, const PlanarState& measured);

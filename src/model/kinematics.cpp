@@ -28,11 +28,16 @@ BodyTwist forward_kinematics_front(const TricycleParams& p, double omega1_radps,
 
 BodyTwist forward_kinematics_block_d(const TricycleParams& p, double omega1_radps, double omega2_radps,
                                      double omega3_radps, double steer_rad) {
+  return forward_kinematics_block_d_sincos(p, omega1_radps, omega2_radps, omega3_radps, SinCos(steer_rad));
+}
+
+BodyTwist forward_kinematics_block_d_sincos(const TricycleParams& p, double omega1_radps, double omega2_radps,
+                                            double omega3_radps, const SinCos& steer) {
   const double r1 = p.front_wheel_radius_m, r = p.rear_wheel_radius_m;
   BodyTwist t;
   t.yaw_rate_radps = (r * omega3_radps - r * omega2_radps) / p.track_width_m;  // Block D
-  t.velocity_mps = Vec2(r1 * omega1_radps * std::cos(steer_rad),                                  // eq. 3.25
-                        r1 * omega1_radps * std::sin(steer_rad) - p.cm_to_front_m() * t.yaw_rate_radps);  // eq. 3.26
+  t.velocity_mps = Vec2(r1 * omega1_radps * steer.cos,                                  // eq. 3.25
+                        r1 * omega1_radps * steer.sin - p.cm_to_front_m() * t.yaw_rate_radps);  // eq. 3.26
   return t;
 }
 

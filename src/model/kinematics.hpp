@@ -3,6 +3,7 @@
 // from the no-slip velocity equations 3.22-3.38.
 
 #include "model/planar_state.hpp"
+#include "model/sin_cos.hpp"
 #include "model/tricycle_params.hpp"
 
 namespace trike {
@@ -35,6 +36,10 @@ BodyTwist forward_kinematics_front(const TricycleParams& p, double omega1_radps,
 // then v_x, v_y from the front wheel (eqs. 3.25, 3.26), as TRAJ.C's forkin().
 BodyTwist forward_kinematics_block_d(const TricycleParams& p, double omega1_radps, double omega2_radps,
                                      double omega3_radps, double steer_rad);
+// The same with delta's sine and cosine taken once by the caller (the thesis
+// loop evaluates Blocks B, C and D at one delta).
+BodyTwist forward_kinematics_block_d_sincos(const TricycleParams& p, double omega1_radps, double omega2_radps,
+                                            double omega3_radps, const SinCos& steer);
 
 // Rear wheel rates implied by a twist (eqs. 3.32, 3.33).
 std::array<double, 2> rear_wheel_rates(const TricycleParams& p, const BodyTwist& twist);

@@ -19,13 +19,15 @@ ThesisPlant::ThesisPlant(const TricycleParams& robot, const SteeringServoParams&
       position_m_(start_position_m),
       body_accumulated_m_(Vec2::Zero()),
       heading_rad_(start_heading_rad),
-      rolling_velocity_body_mps_(Vec2::Zero()) {}
+      heading_to_world_(body_to_world(start_heading_rad)),
+      rolling_velocity_body_mps_(Vec2::Zero()),
+      dynamics_(robot) {}
 
 PlanarState ThesisPlant::state() const {
   PlanarState s;
   s.position_m = position_m_;
   s.heading_rad = heading_rad_;
-  s.velocity_mps = body_to_world(heading_rad_) * rolling_velocity_body_mps_;
+  s.velocity_mps = heading_to_world_ * rolling_velocity_body_mps_;
   s.yaw_rate_radps = yaw_rate_radps_;
   s.steer_rad = steer_rad_;
   s.steer_rate_radps = steer_rate_radps_;
@@ -75,16 +77,19 @@ StepReport ThesisPlant::advance(const ControlOutput& closed_loop_control, double
                                     ? open_loop_control(closed_loop_control.actuation, steer_before, dt)
                                     : closed_loop_control;
 
+  // Blocks B, C and D all read the new steering angle: its sine and cosine once.
+  const SinCos steer(steer_rad_);
+
   // 2. Block B at the new steering angle, fed the controller's resolved
   // acceleration and Block A outputs (TRAJ.C calls invdyn(ax, ay, ohm2, dqk, del)).
-  const ThesisInverseDynamicsInput in{control.accel_cmd_body_mps2, control.block_a.omega2_radps,
-                                      control.block_a.yaw_rate_radps, steer_rad_};
-  const ThesisInverseDynamicsOutput inv = thesis_inverse_dynamics(robot_, in);
+  const ThesisInverseDynamicsOutput inv = dynamics_.block_b(
+      dynamics_.block_b_system(control.block_a.omega2_radps, control.block_a.yaw_rate_radps, steer),
+      control.accel_cmd_body_mps2);
   if (!inv.solved) throw NumericalFault("thesis loop: the 5x5 system of eq. 3.56 is singular at delta = " +
                                         std::to_string(steer_rad_) + " rad");
 
   // 3. Block C: returns the commanded acceleration by construction.
-  const ThesisAccelerations acc = thesis_forward_dynamics(robot_, inv.drive_torque_Nm, inv.forces, steer_rad_);
+  const ThesisAccelerations acc = dynamics_.block_c(inv.drive_torque_Nm, inv.forces, steer);
 
   // 4. Wheel rates: Block A's rates plus one Euler step of Block C's.
   const std::array<double, 3> block_a_rates{control.block_a.omega1_radps, control.block_a.omega2_radps,
@@ -94,7 +99,7 @@ StepReport ThesisPlant::advance(const ControlOutput& closed_loop_control, double
   // 5. forkin(): yaw rate from the rear wheels, velocity from the front wheel,
   // yaw acceleration from the rear-axle lateral constraint (eq. 3.42).
   const BodyTwist twist =
-      forward_kinematics_block_d(robot_, wheel_rate_radps_[0], wheel_rate_radps_[1], wheel_rate_radps_[2], steer_rad_);
+      forward_kinematics_block_d_sincos(robot_, wheel_rate_radps_[0], wheel_rate_radps_[1], wheel_rate_radps_[2], steer);
   yaw_rate_radps_ = twist.yaw_rate_radps;
   const double w = yaw_rate_radps_;
   const double yaw_accel = (acc.accel_body_mps2.y() - robot_.half_track_m() * w * w -
@@ -108,11 +113,12 @@ StepReport ThesisPlant::advance(const ControlOutput& closed_loop_control, double
   const Vec2 loop_velocity = rolling_velocity_body_mps_ + a * dt;
   const Vec2 body_step = loop_velocity * dt + 0.5 * a * dt * dt;
   heading_rad_ += w * dt + 0.5 * yaw_accel * dt * dt;
+  heading_to_world_ = body_to_world(heading_rad_);  // also state()'s, until the next step
   if (options_.position == ThesisPositionIntegration::LiteralBody) {
     body_accumulated_m_ += body_step;
-    position_m_ = body_to_world(heading_rad_) * body_accumulated_m_ + start_position_m_;
+    position_m_ = heading_to_world_ * body_accumulated_m_ + start_position_m_;
   } else {
-    position_m_ += body_to_world(heading_rad_) * body_step;
+    position_m_ += heading_to_world_ * body_step;
   }
 
   if (!position_m_.allFinite() || !std::isfinite(heading_rad_) || !rolling_velocity_body_mps_.allFinite())

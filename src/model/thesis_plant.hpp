@@ -30,6 +30,7 @@
 // closed loop, and Block B returns the applied tau_1 by construction.
 
 #include "controller/steering_servo.hpp"
+#include "model/thesis_dynamics.hpp"
 #include "runner/plant.hpp"
 #include "scene/scene.hpp"
 
@@ -53,12 +54,14 @@ class ThesisPlant : public Plant {
   Vec2 position_m_;                 // X, Y (world)
   Vec2 body_accumulated_m_;         // x, y of the literal body-frame accumulation
   double heading_rad_;              // qk
+  Eigen::Matrix2d heading_to_world_;  // body_to_world(heading_rad_), taken once per step
   Vec2 rolling_velocity_body_mps_;  // vx, vy after forkin()
   double yaw_rate_radps_ = 0.0;     // dqk after forkin()
   double steer_rad_ = 0.0;          // del
   double steer_rate_radps_ = 0.0;   // ddel
   std::array<double, 3> wheel_rate_radps_{0, 0, 0};  // ohm1..3
   Vec2 last_accel_body_mps2_ = Vec2::Zero();          // a of the last step (open loop carries it)
+  ThesisDynamics dynamics_;  // Blocks B and C with robot_'s constants, computed once
 
   // The controller-side quantities of an open-loop step (see above).
   ControlOutput open_loop_control(const Actuation& actuation, double steer_before_rad, double dt_s) const;
