@@ -1,87 +1,98 @@
 #!/usr/bin/env bash
-# The performance table: runs every Google Benchmark binary of a build
-# (trike_bench_* under the build directory), the batch scaling of the
-# thesis set (scenes/fig5_*.toml on every plant, --jobs 1 and --jobs 2) and
-# the 10 000-run sweep of tools/sweep_bench.sh, and writes a Markdown table,
-# with the machine it ran on, to OUTPUT.
+# The README's performance table: runs every Google Benchmark binary of a
+# build (trike_bench_* under the build directory) with interleaved
+# repetitions, the 90 s run to MP4, a slice of the 10 000-run sweep and the
+# batch scaling of the thesis scenes, then writes the table between the
+# README's performance markers (tools/bench_table.py, tools/readme_block.py):
+# the machine, the commit and, for every aim, trike's number beside its
+# baseline measured in the same run, and their ratio.
 #
-#   tools/bench.sh OUTPUT.md [--build DIR] [--min-time SECONDS] [--no-sweep]
+#   tools/bench.sh [--build DIR] [--readme FILE | --print] [--repetitions N] [--min-time SECONDS]
+#                  [--no-video] [--no-sweep]
 #
+# Aims and their baselines:
+#   thesis loop period  BM_ThesisLoopStep against BM_ThesisLoopC (the printed loop in C, float, -O2)
+#   Bullet step         BM_BulletBareStep against BM_MujocoStep (the exported MJCF in MuJoCo)
+#   90 s run to MP4     BM_Mp4Of90sRun, top and chase views, against 8 s and 25 s (--no-video: ~1.5 min less)
+#   10 000-run sweep    --shard 0/20 of tools/sweep_bench.sh's sweep at --jobs 2, times 20, against 240 s
 # DIR defaults to $TRIKE_BUILD_DIR or build/; it must hold a built trike
-# (src/cli/trike) and the benchmark binaries. Builds nothing. Run it on an
-# otherwise idle machine: the numbers are wall and CPU times.
+# (src/cli/trike) and the benchmark binaries. Builds nothing. FILE defaults
+# to README.md; --print writes the table to standard output only. About 4
+# minutes on 2 cores. Not part of CI: the numbers are times of this machine.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-usage() { sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//'; }
 
-if [ $# -lt 1 ] || [ "$1" = "-h" ] || [ "$1" = "--help" ]; then usage; [ $# -ge 1 ] && exit 0 || exit 2; fi
-output="$1"; shift
 build="${TRIKE_BUILD_DIR:-$root/build}"
-min_time="0.5"
+readme="$root/README.md"
+min_time="0.3"
+repetitions=5
+video=1
 sweep=1
 while [ $# -gt 0 ]; do
   case "$1" in
+    -h|--help) usage; exit 0 ;;
     --build) build="$2"; shift ;;
+    --readme) readme="$2"; shift ;;
+    --print) readme="" ;;
+    --repetitions) repetitions="$2"; shift ;;
     --min-time) min_time="$2"; shift ;;
+    --no-video) video=0 ;;
     --no-sweep) sweep=0 ;;
     *) echo "bench.sh: unknown option '$1' (try --help)" >&2; exit 2 ;;
   esac
   shift
 done
+[[ "$repetitions" =~ ^[1-9][0-9]*$ ]] || { echo "bench.sh: --repetitions: expected a positive integer, got '$repetitions'" >&2; exit 2; }
+[[ "$min_time" =~ ^[0-9]*\.?[0-9]+$ ]] || { echo "bench.sh: --min-time: expected seconds, got '$min_time'" >&2; exit 2; }
+[ -z "$readme" ] || [ -f "$readme" ] || { echo "bench.sh: --readme: no file $readme" >&2; exit 2; }
 build="$(cd "$build" && pwd)"
 trike="$build/src/cli/trike"
 [ -x "$trike" ] || { echo "bench.sh: no trike in $build/src/cli (build it first)" >&2; exit 2; }
+[ "$sweep" = 0 ] || [ -x /usr/bin/time ] || { echo "bench.sh: the sweep slice needs /usr/bin/time (GNU time; or --no-sweep)" >&2; exit 2; }
 work="$(mktemp -d "${TMPDIR:-/tmp}/trike-bench.XXXXXX")"
 trap 'rm -rf "$work"' EXIT
-
-cpu="$(lscpu | sed -n 's/^Model name: *//p' | head -1)"
-cores="$(nproc)"
-commit="$(cd "$root" && git rev-parse --short HEAD 2>/dev/null || echo unknown)"
-
-{
-  echo "Measured by \`tools/bench.sh\` on $(date -u '+%Y-%m-%d'), commit $commit: $cpu, $cores cores"
-  echo "($(uname -sr), $(c++ --version 2>/dev/null | head -1 || echo 'compiler unknown'))."
-  echo
-} > "$work/table.md"
+cd "$root"
+load_before="$(cut -d' ' -f1-3 /proc/loadavg)"
 
 # --- Google Benchmarks -------------------------------------------------------
+# Repetitions interleaved at random, so that a baseline and its aim share the
+# machine's moments of load; medians of the repetitions in the table.
+bench_args=(--benchmark_format=json --benchmark_min_time="$min_time" --benchmark_repetitions="$repetitions"
+            --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true)
 mapfile -t benches < <(find -L "$build" -type f -name 'trike_bench_*' -perm -u+x | LC_ALL=C sort)
-if [ "${#benches[@]}" -gt 0 ]; then
-  {
-    echo "| benchmark | time per iteration | CPU per iteration | iterations | counters |"
-    echo "|---|---:|---:|---:|---|"
-  } >> "$work/table.md"
-  for b in "${benches[@]}"; do
-    name="$(basename "$b")"
-    echo "== $name" >&2
-    if ! "$b" --benchmark_format=json --benchmark_min_time="$min_time" > "$work/$name.json" 2> "$work/$name.err"; then
-      echo "| $name | failed: $(tail -1 "$work/$name.err" | tr '|' '/') | | | |" >> "$work/table.md"
-      continue
-    fi
-    # One row per benchmark (aggregates too, when a benchmark repeats);
-    # user counters, and items per second, go into the last column.
-    jq -r --arg bin "$name" '
-      def num: if . >= 100 then (. | round | tostring) elif . >= 10 then ((. * 10 | round) / 10 | tostring)
-               else ((. * 1000 | round) / 1000 | tostring) end;
-      def standard: ["name","family_index","per_family_instance_index","run_name","run_type","repetitions",
-                     "repetition_index","threads","iterations","real_time","cpu_time","time_unit",
-                     "aggregate_name","aggregate_unit","error_occurred","error_message","label"];
-      .benchmarks[]
-      | . as $b
-      | ([to_entries[] | select(.key as $k | standard | any(. == $k) | not) | select(.value | type == "number")
-          | "\(.key) = \(.value | num)"] | join(", ")) as $counters
-      | "| \($bin): \(.name) | \(.real_time | num) \(.time_unit) | \(.cpu_time | num) \(.time_unit) | \(.iterations) | "
-        + (if $b.error_occurred then "error: \($b.error_message)" else $counters end) + " |"
-    ' "$work/$name.json" >> "$work/table.md"
-  done
-  echo >> "$work/table.md"
-else
-  echo "No benchmark binaries (trike_bench_*) in $build." >> "$work/table.md"
-  echo >> "$work/table.md"
+[ "${#benches[@]}" -gt 0 ] || { echo "bench.sh: no benchmark binaries (trike_bench_*) in $build" >&2; exit 2; }
+for b in "${benches[@]}"; do
+  name="$(basename "$b")"
+  filter=()
+  [ "$name" = trike_bench_render ] && filter=(--benchmark_filter=-BM_Mp4)  # the videos run once, below
+  echo "== $name" >&2
+  "$b" "${bench_args[@]}" "${filter[@]}" > "$work/$name.json" 2> "$work/$name.err" ||
+    { echo "bench.sh: $name failed:" >&2; tail -5 "$work/$name.err" >&2; exit 1; }
+  if [ "$name" = trike_bench_render ] && [ "$video" = 1 ]; then
+    echo "== $name: BM_Mp4Of90sRun" >&2
+    "$b" --benchmark_format=json --benchmark_filter=BM_Mp4 > "$work/$name.mp4.json" 2> "$work/$name.mp4.err" ||
+      { echo "bench.sh: $name (MP4) failed:" >&2; tail -5 "$work/$name.mp4.err" >&2; exit 1; }
+  fi
+done
+
+# --- Sweep slice ----------------------------------------------------------------
+if [ "$sweep" = 1 ]; then
+  slices=20
+  echo "== sweep, --shard 0/$slices --jobs 2" >&2
+  start="$(date +%s.%N)"
+  /usr/bin/time -f '%U %S' -o "$work/sweep.time" "$trike" batch --sweep tests/bench/fig5_4b_sweep.toml \
+    --plants thesis,exact --outputs summary --jobs 2 --shard "0/$slices" --quiet --out "$work/sweep" > /dev/null
+  end="$(date +%s.%N)"
+  pairs="$(($(wc -l < "$work/sweep/results.csv") - 1))"
+  python3 - "$work/sweep.json" "$start" "$end" "$pairs" "$slices" "$(cat "$work/sweep.time")" <<'PY'
+import json, sys
+out, start, end, pairs, slices, user, sys_s = sys.argv[1], *map(float, sys.argv[2:4]), int(sys.argv[4]), int(sys.argv[5]), *map(float, sys.argv[6].split())
+json.dump({"wall_s": end - start, "pairs": pairs, "fraction_inverse": slices, "jobs": 2, "cpu_s": user + sys_s}, open(out, "w"))
+PY
 fi
 
 # --- Batch scaling -------------------------------------------------------------
-cd "$root"
 mapfile -t scenes < <(LC_ALL=C ls scenes/fig5_*.toml)
 plants="$("$trike" batch --help | sed -n 's/.*comma-separated plants (\([^)]*\)).*/\1/p' | head -1)"
 declare -A wall
@@ -90,30 +101,34 @@ for jobs in 1 2; do
   start="$(date +%s.%N)"
   "$trike" batch "${scenes[@]}" --plants all --jobs "$jobs" --quiet --out "$work/batch-j$jobs" > /dev/null
   end="$(date +%s.%N)"
-  wall[$jobs]="$(awk -v a="$start" -v b="$end" 'BEGIN { printf("%.2f", b - a) }')"
+  wall[$jobs]="$(awk -v a="$start" -v b="$end" 'BEGIN { printf("%.3f", b - a) }')"
 done
 if ! diff <(rev "$work/batch-j1/results.csv" | cut -d, -f2- | rev) <(rev "$work/batch-j2/results.csv" | cut -d, -f2- | rev) > /dev/null; then
   echo "bench.sh: --jobs 1 and --jobs 2 results differ (wall time aside): a determinism bug" >&2
   exit 1
 fi
 rows="$(($(wc -l < "$work/batch-j1/results.csv") - 1))"
-run_sum="$(awk -F, 'NR > 1 { s += $NF } END { printf("%.2f", s) }' "$work/batch-j1/results.csv")"
-{
-  echo "Batch scaling: the ${#scenes[@]} thesis scenes on every plant (${plants:-all}), $rows runs of up to 200 s simulated;"
-  echo "results identical for both (wall-time column aside). Sum of the runs' own wall times at --jobs 1: $run_sum s."
-  echo
-  echo "| trike batch | wall time | speed-up |"
-  echo "|---|---:|---:|"
-  echo "| --jobs 1 | ${wall[1]} s | 1.00 |"
-  echo "| --jobs 2 | ${wall[2]} s | $(awk -v a="${wall[1]}" -v b="${wall[2]}" 'BEGIN { printf("%.2f", a / b) }') |"
-} >> "$work/table.md"
+own_sum="$(awk -F, 'NR > 1 { s += $NF } END { printf("%.3f", s) }' "$work/batch-j1/results.csv")"
+cat > "$work/batch.json" <<EOF
+{"scenes": ${#scenes[@]}, "plants": "${plants:-all}", "rows": $rows, "own_sum_s": $own_sum,
+ "wall_s": {"1": ${wall[1]}, "2": ${wall[2]}}}
+EOF
 
-# --- Large sweep ----------------------------------------------------------------
-if [ "$sweep" = 1 ]; then
-  echo >> "$work/table.md"
-  "$root/tools/sweep_bench.sh" "$work/sweep.md" --trike "$trike" --jobs 2
-  cat "$work/sweep.md" >> "$work/table.md"
+# --- The table ---------------------------------------------------------------------
+dirty=false
+[ -z "$(git status --porcelain --untracked-files=no 2>/dev/null)" ] || dirty=true
+python3 - "$work/machine.json" <<PY
+import json, sys
+json.dump({"date": "$(date -u '+%Y-%m-%d')", "commit": "$(git rev-parse --short HEAD 2>/dev/null || echo unknown)",
+           "dirty": $( [ "$dirty" = true ] && echo True || echo False ),
+           "cpu": "$(lscpu | sed -n 's/^Model name: *//p' | head -1)", "cores": $(nproc),
+           "system": "$(uname -sr)", "compiler": "$(c++ --version 2>/dev/null | head -1 || echo 'compiler unknown')",
+           "load_before": "$load_before", "load_after": "$(cut -d' ' -f1-3 /proc/loadavg)",
+           "repetitions": $repetitions}, open(sys.argv[1], "w"))
+PY
+if [ -n "$readme" ]; then
+  python3 "$root/tools/bench_table.py" "$work" --readme "$readme"
+  echo "== wrote the performance table into $readme" >&2
+else
+  python3 "$root/tools/bench_table.py" "$work"
 fi
-
-cp "$work/table.md" "$output"
-echo "== wrote $output" >&2

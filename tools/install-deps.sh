@@ -23,7 +23,7 @@ packages=(
   python3 python3-matplotlib python3-numpy  # time-series figures
   pybind11-dev python3-pybind11 python3-dev  # the Python module, import trike (NumPy above)
   python3-pytest         # its tests (tests/python)
-  jq                     # tools/bench.sh reads the benchmarks' JSON
+  time                   # GNU time: tools/bench.sh, tools/sweep_bench.sh (CPU time, max RSS)
 )
 
 missing=()
