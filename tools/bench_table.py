@@ -48,7 +48,9 @@ def rows_of(bench):
                 out[b["run_name"]] = b
         else:
             out.setdefault(b["run_name"], b)
-    return out
+    # Registration order (interleaved repetitions report in the order they ran).
+    return dict(sorted(out.items(), key=lambda kv: (kv[1].get("family_index", 0),
+                                                    kv[1].get("per_family_instance_index", 0))))
 
 
 def to_ns(b, key):
@@ -67,6 +69,11 @@ def ratio_row(aim, trike, baseline, what, limit=1.0):
     r = trike / baseline
     met = "met" if r <= limit else f"not met ({num(r / limit)}× the aim)"
     return f"| {aim} | {fmt_time(trike)} | {fmt_time(baseline)} ({what}) | {r:.2f} | ≤ {limit:.1f}: {met} |"
+
+
+def iterations(b):
+    # An aggregate's "iterations" is its count of repetitions.
+    return f"({b['iterations']})" if b.get("run_type") == "aggregate" else str(b["iterations"])
 
 
 STANDARD = {"name", "family_index", "per_family_instance_index", "run_name", "run_type", "repetitions",
@@ -116,20 +123,22 @@ def main():
                        f"{t / aim:.2f} | ≤ 1.0: {'met' if t <= aim else 'not met'} |")
     sweep = load(os.path.join(w, "sweep.json"))
     if sweep:
-        projected = sweep["wall_s"] * sweep["fraction_inverse"]
-        out.append(f"| 10 000-run sweep, projected from --shard 0/{sweep['fraction_inverse']} (wall) | "
+        # CPU time over 2 cores: what the whole sweep takes on 2 cores of its
+        # own (wall time on a shared machine measures the other work too).
+        projected = sweep["cpu_s"] * sweep["fraction_inverse"] / sweep["jobs"]
+        out.append(f"| 10 000-run sweep, from --shard 0/{sweep['fraction_inverse']}: CPU / 2 cores | "
                    f"{num(projected)} s | aim {num(SWEEP_AIM_S)} s | {projected / SWEEP_AIM_S:.2f} | "
                    f"≤ 1.0: {'met' if projected <= SWEEP_AIM_S else 'not met'} |")
     out.append("")
     if sweep:
         out.append(f"Sweep slice: {sweep['pairs']} pairs (run × plant) in {num(sweep['wall_s'])} s wall at --jobs "
                    f"{sweep['jobs']}, {num(sweep['pairs'] / (sweep['wall_s'] * sweep['jobs']))} pairs/s per core; "
-                   f"{num(sweep['cpu_s'])} s of CPU (projected on 2 free cores: "
-                   f"{num(sweep['cpu_s'] * sweep['fraction_inverse'] / sweep['jobs'])} s).")
+                   f"{num(sweep['cpu_s'])} s of CPU; the whole sweep projected from its wall time: "
+                   f"{num(sweep['wall_s'] * sweep['fraction_inverse'])} s.")
         out.append("")
 
     # --- Every benchmark ------------------------------------------------------
-    out.append("| benchmark | time per iteration | CPU per iteration | iterations | counters |")
+    out.append("| benchmark | time per iteration | CPU per iteration | iterations (repetitions) | counters |")
     out.append("|---|---:|---:|---:|---|")
     for name, bench in benches.items():
         if bench is None:
@@ -142,7 +151,7 @@ def main():
             counters = ", ".join(f"{k} = {num(v)}" for k, v in b.items()
                                  if k not in STANDARD and isinstance(v, (int, float)))
             out.append(f"| {binary}: {run_name} | {fmt_time(to_ns(b, 'real_time'))} | "
-                       f"{fmt_time(to_ns(b, 'cpu_time'))} | {b['iterations']} | {counters} |")
+                       f"{fmt_time(to_ns(b, 'cpu_time'))} | {iterations(b)} | {counters} |")
     out.append("")
 
     batch = load(os.path.join(w, "batch.json"))
