@@ -74,8 +74,7 @@ ControlOutput ThesisController::update(const PlanarState& measured, const std::v
 
   // The split of the command at the measured state (model/feasible_accel.hpp).
   out.rolling_speed_mps = rolling_speed_from_velocity(robot_, steer, v_body_measured);
-  const FeasibleAccelLine line =
-      feasible_accel_line(robot_, steer, measured.steer_rate_radps, out.rolling_speed_mps);
+  const FeasibleAccelLine line = feasible_accel_line(robot_, steer, measured.steer_rate_radps, out.rolling_speed_mps);
   const AccelSplit split = split_accel(line, out.accel_cmd_body_mps2);
   out.accel_feasible_body_mps2 = split.feasible_body_mps2;
   out.accel_feasible_world_mps2 = R * split.feasible_body_mps2;
@@ -113,8 +112,8 @@ ControlOutput ThesisController::update(const PlanarState& measured, const std::v
   if (out.rolling_speed_mps < params_.law.speed_floor_mps && out.accel_cmd_body_mps2.norm() > kNegligibleAccel_mps2)
     rolling_accel = std::max(rolling_accel, params_.law.creep_accel_mps2);
   out.block_b_accel_body_mps2 = line.offset_mps2 + rolling_accel * line.direction;
-  out.block_b = dynamics_.block_b(
-      dynamics_.block_b_system(out.block_a.omega2_radps, out.block_a.yaw_rate_radps, steer), out.block_b_accel_body_mps2);
+  out.block_b = dynamics_.block_b(dynamics_.block_b_system(out.block_a.omega2_radps, out.block_a.yaw_rate_radps, steer),
+                                  out.block_b_accel_body_mps2);
   require_solved(out.block_b, measured.steer_rad);
   out.block_b_feasible = out.block_b;
   out.actuation.drive_torque_Nm = out.block_b.drive_torque_Nm;

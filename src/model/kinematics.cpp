@@ -36,7 +36,7 @@ BodyTwist forward_kinematics_block_d_sincos(const TricycleParams& p, double omeg
   const double r1 = p.front_wheel_radius_m, r = p.rear_wheel_radius_m;
   BodyTwist t;
   t.yaw_rate_radps = (r * omega3_radps - r * omega2_radps) / p.track_width_m;  // Block D
-  t.velocity_mps = Vec2(r1 * omega1_radps * steer.cos,                                  // eq. 3.25
+  t.velocity_mps = Vec2(r1 * omega1_radps * steer.cos,                         // eq. 3.25
                         r1 * omega1_radps * steer.sin - p.cm_to_front_m() * t.yaw_rate_radps);  // eq. 3.26
   return t;
 }

@@ -15,24 +15,24 @@ ThesisQ::ThesisQ(const TricycleParams& p) {
   const double inv_I = 1.0 / p.I_cm();
   const double inv_front = 1.0 / (Iw1 + mw1 * r1 * r1), inv_rear = 1.0 / (Iw2 + mw2 * r2 * r2);
   q1 = 1.0 / p.frame_mass_kg;
-  q2 = c * half_l * inv_I;         // c l / (2 I_cm)
-  q3 = half_l * half_l * inv_I;    // (l/2)^2 / I_cm
-  q4 = b_c * half_l * inv_I;       // (b-c) (l/2) / I_cm
+  q2 = c * half_l * inv_I;       // c l / (2 I_cm)
+  q3 = half_l * half_l * inv_I;  // (l/2)^2 / I_cm
+  q4 = b_c * half_l * inv_I;     // (b-c) (l/2) / I_cm
   q5 = c * c * inv_I;
   q6 = q2;
   q7 = r2 * r2 * inv_rear;
   q8 = q1 + q7;
   q9 = c * b_c * inv_I;
   q10 = q1 - q9;
-  q11 = q4;                        // (b-c) (l/2) / I_cm, printed twice
+  q11 = q4;  // (b-c) (l/2) / I_cm, printed twice
   q12 = b_c * b_c * inv_I;
   q13 = r1 * r1 * inv_front;
-  q14 = r1 * inv_front;            // q13 / r_w1
+  q14 = r1 * inv_front;  // q13 / r_w1
   q16 = Iw2 * inv_rear;
   q18 = Iw1 * inv_front;
-  q26 = mw2;                       // q17 / r_w2 = m_w2 r_w2 / r_w2
-  q27 = mw1;                       // q19 / r_w1
-  q28 = mw1;                       // q15 / q14 = (m_w1 r_w1 / D) / (r_w1 / D)
+  q26 = mw2;  // q17 / r_w2 = m_w2 r_w2 / r_w2
+  q27 = mw1;  // q19 / r_w1
+  q28 = mw1;  // q15 / q14 = (m_w1 r_w1 / D) / (r_w1 / D)
 }
 
 ThesisDynamics::ThesisDynamics(const TricycleParams& p)
@@ -52,7 +52,7 @@ ThesisBlockBSystem ThesisDynamics::block_b_system(double omega2, double w, const
   // side m a; rows 3-5 do not depend on a.
   Eigen::Matrix<double, 3, 5> A;
   A << q.q1 * co - q.q4 * s, -q.q1 * s - q.q4 * co, q.q3 + q.q8, 2.0 * q.q2, q.q1 - q.q3,  //
-      q.q10 * s, q.q10 * co, q.q6, 2.0 * (q.q1 + q.q5), -q.q6,                            //
+      q.q10 * s, q.q10 * co, q.q6, 2.0 * (q.q1 + q.q5), -q.q6,                             //
       q.q1 * co + q.q4 * s, q.q4 * co - q.q1 * s, q.q1 - q.q3, -2.0 * q.q2, q.q3 + q.q8;
 
   // Rows 1 and 2 give F_x3 and F_y2 in terms of the others,
@@ -131,15 +131,15 @@ ThesisInverseDynamicsOutput ThesisDynamics::block_b(const ThesisBlockBSystem& sy
   const Eigen::Matrix3d& R = sys.reduced;
   const Eigen::Vector3d& M = sys.minors;
   Eigen::Vector3d x;
-  x(0) = (r3(0) * M(0) - R(0, 1) * (r3(1) * R(2, 2) - R(1, 2) * r3(2)) +
-          R(0, 2) * (r3(1) * R(2, 1) - R(1, 1) * r3(2))) /
-         sys.det;
-  x(1) = (R(0, 0) * (r3(1) * R(2, 2) - R(1, 2) * r3(2)) - r3(0) * M(1) +
-          R(0, 2) * (R(1, 0) * r3(2) - r3(1) * R(2, 0))) /
-         sys.det;
-  x(2) = (R(0, 0) * (R(1, 1) * r3(2) - r3(1) * R(2, 1)) - R(0, 1) * (R(1, 0) * r3(2) - r3(1) * R(2, 0)) +
-          r3(0) * M(2)) /
-         sys.det;
+  x(0) =
+      (r3(0) * M(0) - R(0, 1) * (r3(1) * R(2, 2) - R(1, 2) * r3(2)) + R(0, 2) * (r3(1) * R(2, 1) - R(1, 1) * r3(2))) /
+      sys.det;
+  x(1) =
+      (R(0, 0) * (r3(1) * R(2, 2) - R(1, 2) * r3(2)) - r3(0) * M(1) + R(0, 2) * (R(1, 0) * r3(2) - r3(1) * R(2, 0))) /
+      sys.det;
+  x(2) =
+      (R(0, 0) * (R(1, 1) * r3(2) - r3(1) * R(2, 1)) - R(0, 1) * (R(1, 0) * r3(2) - r3(1) * R(2, 0)) + r3(0) * M(2)) /
+      sys.det;
   Eigen::Matrix<double, 5, 1> f;
   f(0) = x(0);
   f(1) = x(1);

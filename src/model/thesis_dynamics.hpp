@@ -60,7 +60,7 @@ struct ThesisQ {
 struct ThesisBlockBSystem {
   SinCos steer;
   double omega2_radps = 0.0, yaw_rate_radps = 0.0;
-  Eigen::Matrix3d reduced;       // rows 3-5 after eliminating F_y2, F_x3
+  Eigen::Matrix3d reduced;        // rows 3-5 after eliminating F_y2, F_x3
   Eigen::Vector3d eliminated_y2;  // each row's coefficient of F_y2 (halved: F_y2 enters as 2 F_y2)
   Eigen::Vector3d eliminated_x3;  // each row's coefficient of F_x3
   Eigen::Vector3d rhs_free;       // rows 3-5 of the right-hand side without F_ext

@@ -82,9 +82,9 @@ StepReport ThesisPlant::advance(const ControlOutput& closed_loop_control, double
 
   // 2. Block B at the new steering angle, fed the controller's resolved
   // acceleration and Block A outputs (TRAJ.C calls invdyn(ax, ay, ohm2, dqk, del)).
-  const ThesisInverseDynamicsOutput inv = dynamics_.block_b(
-      dynamics_.block_b_system(control.block_a.omega2_radps, control.block_a.yaw_rate_radps, steer),
-      control.accel_cmd_body_mps2);
+  const ThesisInverseDynamicsOutput inv =
+      dynamics_.block_b(dynamics_.block_b_system(control.block_a.omega2_radps, control.block_a.yaw_rate_radps, steer),
+                        control.accel_cmd_body_mps2);
   if (!inv.solved) throw NumericalFault("thesis loop: the 5x5 system of eq. 3.56 is singular at delta = " +
                                         std::to_string(steer_rad_) + " rad");
 
@@ -98,8 +98,8 @@ StepReport ThesisPlant::advance(const ControlOutput& closed_loop_control, double
 
   // 5. forkin(): yaw rate from the rear wheels, velocity from the front wheel,
   // yaw acceleration from the rear-axle lateral constraint (eq. 3.42).
-  const BodyTwist twist =
-      forward_kinematics_block_d_sincos(robot_, wheel_rate_radps_[0], wheel_rate_radps_[1], wheel_rate_radps_[2], steer);
+  const BodyTwist twist = forward_kinematics_block_d_sincos(robot_, wheel_rate_radps_[0], wheel_rate_radps_[1],
+                                                            wheel_rate_radps_[2], steer);
   yaw_rate_radps_ = twist.yaw_rate_radps;
   const double w = yaw_rate_radps_;
   const double yaw_accel = (acc.accel_body_mps2.y() - robot_.half_track_m() * w * w -

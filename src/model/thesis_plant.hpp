@@ -61,7 +61,7 @@ class ThesisPlant : public Plant {
   double steer_rate_radps_ = 0.0;   // ddel
   std::array<double, 3> wheel_rate_radps_{0, 0, 0};  // ohm1..3
   Vec2 last_accel_body_mps2_ = Vec2::Zero();          // a of the last step (open loop carries it)
-  ThesisDynamics dynamics_;  // Blocks B and C with robot_'s constants, computed once
+  ThesisDynamics dynamics_;                           // Blocks B and C with robot_'s constants, computed once
 
   // The controller-side quantities of an open-loop step (see above).
   ControlOutput open_loop_control(const Actuation& actuation, double steer_before_rad, double dt_s) const;

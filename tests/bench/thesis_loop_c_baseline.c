@@ -27,16 +27,16 @@
 #include <math.h>
 
 /* The robot of TRAJ.C (src/model/tricycle_params.hpp has the same values). */
-#define TRACK_M 0.3                            /* l */
-#define WHEELBASE_M 0.4                        /* b */
-#define REAR_TO_CM_M (WHEELBASE_M * (2.0 / 3.0)) /* c */
-#define CM_TO_FRONT_M (WHEELBASE_M - REAR_TO_CM_M) /* b - c */
-#define FRONT_RADIUS_M 0.07                    /* r_w1 */
-#define REAR_RADIUS_M 0.1                      /* r_w2 = r_w3 */
-#define FRAME_MASS_KG 20.0                     /* m (TRAJ.C's M) */
-#define FRONT_MASS_KG 0.6                      /* m_w1 */
-#define REAR_MASS_KG 0.8                       /* m_w2 = m_w3 */
-#define FRAME_YAW_INERTIA (0.5 * FRAME_MASS_KG * CM_TO_FRONT_M * CM_TO_FRONT_M)   /* I_cm */
+#define TRACK_M 0.3                                                                /* l */
+#define WHEELBASE_M 0.4                                                            /* b */
+#define REAR_TO_CM_M (WHEELBASE_M * (2.0 / 3.0))                                   /* c */
+#define CM_TO_FRONT_M (WHEELBASE_M - REAR_TO_CM_M)                                 /* b - c */
+#define FRONT_RADIUS_M 0.07                                                        /* r_w1 */
+#define REAR_RADIUS_M 0.1                                                          /* r_w2 = r_w3 */
+#define FRAME_MASS_KG 20.0                                                         /* m (TRAJ.C's M) */
+#define FRONT_MASS_KG 0.6                                                          /* m_w1 */
+#define REAR_MASS_KG 0.8                                                           /* m_w2 = m_w3 */
+#define FRAME_YAW_INERTIA (0.5 * FRAME_MASS_KG * CM_TO_FRONT_M * CM_TO_FRONT_M)    /* I_cm */
 #define FRONT_SPIN_INERTIA (0.5 * FRONT_MASS_KG * FRONT_RADIUS_M * FRONT_RADIUS_M) /* I_w1 */
 #define REAR_SPIN_INERTIA (0.5 * REAR_MASS_KG * REAR_RADIUS_M * REAR_RADIUS_M)     /* I_w2 */
 #define STEER_INERTIA (0.3333 * FRONT_MASS_KG * FRONT_RADIUS_M * FRONT_RADIUS_M)   /* J_w1 */
@@ -69,11 +69,11 @@ struct wheel_command {
 
 static struct wheel_command block_a(float vx, float vy) {
   struct wheel_command k;
-  k.yaw_rate_radps = vy / REAR_TO_CM_M;                                       /* 3.37 */
-  k.omega[1] = (vx - 0.5 * TRACK_M * k.yaw_rate_radps) / REAR_RADIUS_M;       /* 3.35 */
+  k.yaw_rate_radps = vy / REAR_TO_CM_M;                                 /* 3.37 */
+  k.omega[1] = (vx - 0.5 * TRACK_M * k.yaw_rate_radps) / REAR_RADIUS_M; /* 3.35 */
   const float front_lateral = vy + CM_TO_FRONT_M * k.yaw_rate_radps;
-  k.omega[0] = sqrt(vx * vx + front_lateral * front_lateral) / FRONT_RADIUS_M; /* 3.38 */
-  k.omega[2] = (vx + 0.5 * TRACK_M * k.yaw_rate_radps) / REAR_RADIUS_M;       /* 3.36 */
+  k.omega[0] = sqrt(vx * vx + front_lateral * front_lateral) / FRONT_RADIUS_M;                             /* 3.38 */
+  k.omega[2] = (vx + 0.5 * TRACK_M * k.yaw_rate_radps) / REAR_RADIUS_M;                                    /* 3.36 */
   k.steer_cmd_rad = (vx == 0.0f && vy == 0.0f) ? 0.0f : (float)atan2(vy * WHEELBASE_M, vx * REAR_TO_CM_M); /* 3.34 */
   return k;
 }
@@ -176,8 +176,8 @@ static struct wheel_loads block_b(float ax, float ay, float omega2, float yaw_ra
 
 /* Block C's results. */
 struct frame_accel {
-  float accel[2];      /* a_x, a_y, body frame */
-  float yaw_accel;     /* theta-ddot, eq. 3.48 */
+  float accel[2];  /* a_x, a_y, body frame */
+  float yaw_accel; /* theta-ddot, eq. 3.48 */
   float wheel_accel[3];
 };
 
@@ -187,8 +187,8 @@ static struct frame_accel block_c(const struct wheel_loads* f, float steer) {
   const float fx1 = f->reaction[0], fy1 = f->reaction[1], fx2 = f->reaction[2], fy2 = f->reaction[3];
   const float fx3 = f->reaction[4], fy3 = f->reaction[5];
   struct frame_accel a;
-  a.accel[0] = q1 * fx2 + q1 * fx3 + q1 * fx1 * c - q1 * fy1 * s;  /* 3.46 */
-  a.accel[1] = 2.0 * q1 * fy2 + q1 * fx1 * s + q1 * fy1 * c;       /* 3.47 */
+  a.accel[0] = q1 * fx2 + q1 * fx3 + q1 * fx1 * c - q1 * fy1 * s; /* 3.46 */
+  a.accel[1] = 2.0 * q1 * fy2 + q1 * fx1 * s + q1 * fy1 * c;      /* 3.47 */
   a.yaw_accel = (1.0 / FRAME_YAW_INERTIA) * (CM_TO_FRONT_M * fx1 * s + CM_TO_FRONT_M * fy1 * c - 0.5 * TRACK_M * fx2 +
                                              0.5 * TRACK_M * fx3 - REAR_TO_CM_M * fy2 - REAR_TO_CM_M * fy3);
   a.wheel_accel[0] = (f->drive_torque_Nm - f->friction[0] * FRONT_RADIUS_M) / FRONT_SPIN_INERTIA; /* 3.51 */

@@ -13,19 +13,19 @@ extern "C" {
 /* The loop's variables, all float as in TRAJ.C. World frame (T, Q) for
  * position and velocity, body frame for the accumulated x, y. */
 struct thesis_c_loop {
-  float stiffness_N_per_m;      /* K of eq. 4.1 (TRAJ.C kp) */
-  float damping_Ns_per_m;       /* B of eq. 4.1 (kv) */
+  float stiffness_N_per_m;          /* K of eq. 4.1 (TRAJ.C kp) */
+  float damping_Ns_per_m;           /* B of eq. 4.1 (kv) */
   float servo_stiffness_Nm_per_rad; /* k_s of the steering servo (ks) */
-  float period_s;               /* dt */
-  float goal_m[2];              /* R_D */
-  float start_m[2];             /* where the body-frame accumulation starts */
-  float position_m[2];          /* X, Y */
-  float velocity_mps[2];        /* V_T, V_Q */
-  float body_accumulated_m[2];  /* x, y */
-  float heading_rad;            /* theta */
-  float steer_rad;              /* delta */
-  float steer_rate_radps;       /* delta-dot */
-  float drive_torque_Nm;        /* tau_1 of the last period */
+  float period_s;                   /* dt */
+  float goal_m[2];                  /* R_D */
+  float start_m[2];                 /* where the body-frame accumulation starts */
+  float position_m[2];              /* X, Y */
+  float velocity_mps[2];            /* V_T, V_Q */
+  float body_accumulated_m[2];      /* x, y */
+  float heading_rad;                /* theta */
+  float steer_rad;                  /* delta */
+  float steer_rate_radps;           /* delta-dot */
+  float drive_torque_Nm;            /* tau_1 of the last period */
 };
 
 /* At rest at start_m, heading heading_rad, steering straight. */
