@@ -66,9 +66,13 @@ def fmt_time(ns):
 
 
 def ratio_row(aim, trike, baseline, what, limit=1.0):
+    """limit None: a row that explains another (no aim of its own)."""
     r = trike / baseline
-    met = "met" if r <= limit else f"not met ({num(r / limit)}× the aim)"
-    return f"| {aim} | {fmt_time(trike)} | {fmt_time(baseline)} ({what}) | {r:.2f} | ≤ {limit:.1f}: {met} |"
+    if limit is None:
+        verdict = "(no aim: explains the row above)"
+    else:
+        verdict = f"≤ {limit:.1f}: " + ("met" if r <= limit else f"not met ({num(r / limit)}× the aim)")
+    return f"| {aim} | {fmt_time(trike)} | {fmt_time(baseline)} ({what}) | {r:.2f} | {verdict} |"
 
 
 def iterations(b):
@@ -108,6 +112,11 @@ def main():
     if "BM_ThesisLoopStep" in model and "BM_ThesisLoopC" in model:
         out.append(ratio_row("thesis loop, one period (CPU)", to_ns(model["BM_ThesisLoopStep"], "cpu_time"),
                              to_ns(model["BM_ThesisLoopC"], "cpu_time"), "the printed loop in C, float, -O2"))
+        if "BM_ThesisLoopCDouble" in model:
+            out.append(ratio_row("thesis loop, one period (CPU), against the C loop in double",
+                                 to_ns(model["BM_ThesisLoopStep"], "cpu_time"),
+                                 to_ns(model["BM_ThesisLoopCDouble"], "cpu_time"), "the same C, double variables",
+                                 limit=None))
     bullet = rows_of(benches.get("trike_bench_bullet", {}))
     if "BM_BulletBareStep" in bullet and "BM_MujocoStep" in bullet and not bullet["BM_MujocoStep"].get(
             "error_occurred"):

@@ -7,9 +7,14 @@ find_package(benchmark REQUIRED)
 add_library(trike_bench_thesis_loop_c STATIC thesis_loop_c_baseline.c)
 target_compile_options(trike_bench_thesis_loop_c PRIVATE -O2)
 target_link_libraries(trike_bench_thesis_loop_c PRIVATE trike_warnings m)
+# The same source with double variables: the cost of precision alone.
+add_library(trike_bench_thesis_loop_c_double STATIC thesis_loop_c_baseline.c)
+target_compile_definitions(trike_bench_thesis_loop_c_double PRIVATE THESIS_C_LOOP_DOUBLE=1)
+target_compile_options(trike_bench_thesis_loop_c_double PRIVATE -O2)
+target_link_libraries(trike_bench_thesis_loop_c_double PRIVATE trike_warnings m)
 add_executable(trike_bench_model model_bench.cpp)
-target_link_libraries(trike_bench_model PRIVATE trike_controller trike_bench_thesis_loop_c benchmark::benchmark
-                      trike_warnings)
+target_link_libraries(trike_bench_model PRIVATE trike_controller trike_bench_thesis_loop_c
+                      trike_bench_thesis_loop_c_double benchmark::benchmark trike_warnings)
 
 # Bullet plant: bare physics step vs closed loop, cost per ray; and one
 # MuJoCo step of the exported MJCF beside Bullet's (skipped, saying why,

@@ -128,43 +128,61 @@ void BM_ThesisLoopStep(benchmark::State& state) {
 }
 BENCHMARK(BM_ThesisLoopStep);
 
-// The same loop in C, single precision, with the arithmetic of Appendix D's
-// printed loop (thesis_loop_c_baseline.c): the yardstick of BM_ThesisLoopStep.
-// Counter gap_to_trike_m: after 30 s, the distance between its position and
-// trike's thesis loop's with the printed body-frame position update
-// (LiteralBody) — that it computes the same loop, to single precision.
-void BM_ThesisLoopC(benchmark::State& state) {
-  double gap_m = 0.0;
-  {
-    const ThesisLoopSetup setup;
-    ThesisLoopOptions literal;
-    literal.position = ThesisPositionIntegration::LiteralBody;
-    ThesisPlant plant(setup.robot, setup.servo, literal, Vec2(1.0, 1.0), 0.0);
-    ThesisController controller(setup.robot, setup.control);
-    thesis_c_loop loop;
-    start_c_loop(loop);
-    for (int k = 0; k < 3000; ++k) {
-      plant.advance(controller.update(plant.state(), {}), 0.01);
-      thesis_c_loop_period(&loop);
-    }
-    gap_m = (plant.state().position_m - Vec2(loop.position_m[0], loop.position_m[1])).norm();
+// The distance between a C loop's position and trike's thesis loop's with the
+// printed body-frame position update (LiteralBody) after 30 s: that the C
+// loop computes the same loop, to its precision.
+template <typename Loop, typename Start, typename Period>
+double gap_to_trike_after_30s_m(Start start, Period period) {
+  const ThesisLoopSetup setup;
+  ThesisLoopOptions literal;
+  literal.position = ThesisPositionIntegration::LiteralBody;
+  ThesisPlant plant(setup.robot, setup.servo, literal, Vec2(1.0, 1.0), 0.0);
+  ThesisController controller(setup.robot, setup.control);
+  Loop loop;
+  start(loop);
+  for (int k = 0; k < 3000; ++k) {
+    plant.advance(controller.update(plant.state(), {}), 0.01);
+    period(&loop);
   }
-  thesis_c_loop loop;
-  start_c_loop(loop);
+  return (plant.state().position_m - Vec2(loop.position_m[0], loop.position_m[1])).norm();
+}
+
+template <typename Loop, typename Start, typename Period>
+void run_c_loop(benchmark::State& state, Start start, Period period) {
+  const double gap_m = gap_to_trike_after_30s_m<Loop>(start, period);
+  Loop loop;
+  start(loop);
   int step = 0;
   for (auto _ : state) {
-    thesis_c_loop_period(&loop);
+    period(&loop);
     benchmark::DoNotOptimize(loop);
     if (++step == kThesisLoopRestartPeriods) {
       state.PauseTiming();
-      start_c_loop(loop);
+      start(loop);
       step = 0;
       state.ResumeTiming();
     }
   }
   state.counters["gap_to_trike_m"] = gap_m;
 }
+
+// The same loop in C, single precision, with the arithmetic of Appendix D's
+// printed loop (thesis_loop_c_baseline.c): the yardstick of BM_ThesisLoopStep.
+void BM_ThesisLoopC(benchmark::State& state) {
+  run_c_loop<thesis_c_loop>(state, start_c_loop, thesis_c_loop_period);
+}
 BENCHMARK(BM_ThesisLoopC);
+
+// The same C source with double variables (THESIS_C_LOOP_DOUBLE): beside
+// BM_ThesisLoopC, what precision alone costs the printed loop.
+void BM_ThesisLoopCDouble(benchmark::State& state) {
+  auto start = [](thesis_c_loop_double& loop) {
+    thesis_c_loop_double_init(&loop, kThesisStiffness_N_per_m, kThesisDamping_Ns_per_m, 0.5, 0.01, 1.0, 1.0, 0.0,
+                              10.0, 10.0);
+  };
+  run_c_loop<thesis_c_loop_double>(state, start, thesis_c_loop_double_period);
+}
+BENCHMARK(BM_ThesisLoopCDouble);
 
 }  // namespace
 }  // namespace trike

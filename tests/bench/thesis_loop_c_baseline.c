@@ -3,7 +3,8 @@
  * Written for the benchmark from the equations, not taken from the printed
  * listing, but with the printed loop's arithmetic per period, so that its
  * cost is the cost of Appendix D compiled as printed:
- *   - every loop variable is a float; the robot's constants are double
+ *   - every loop variable is a float (double in the _double variant: the
+ *     same source compiled with THESIS_C_LOOP_DOUBLE); the robot's constants are double
  *     literals, as TRAJ.C's #defines are, so C's usual conversions apply
  *     where they meet (the Q constants of Blocks B and C fold at compile time);
  *   - sin, cos, atan2 and sqrt are the double functions of <math.h>, called
@@ -26,6 +27,22 @@
 
 #include <math.h>
 
+/* real is float; compiled with THESIS_C_LOOP_DOUBLE, the same source gives
+ * the double-precision variant (thesis_c_loop_double_*). */
+#ifdef THESIS_C_LOOP_DOUBLE
+typedef double real;
+typedef struct thesis_c_loop_double loop_state;
+#define REAL_ABS fabs
+#define LOOP_INIT thesis_c_loop_double_init
+#define LOOP_PERIOD thesis_c_loop_double_period
+#else
+typedef float real;
+typedef struct thesis_c_loop loop_state;
+#define REAL_ABS fabsf
+#define LOOP_INIT thesis_c_loop_init
+#define LOOP_PERIOD thesis_c_loop_period
+#endif
+
 /* The robot of TRAJ.C (src/model/tricycle_params.hpp has the same values). */
 #define TRACK_M 0.3                                                                /* l */
 #define WHEELBASE_M 0.4                                                            /* b */
@@ -41,9 +58,9 @@
 #define REAR_SPIN_INERTIA (0.5 * REAR_MASS_KG * REAR_RADIUS_M * REAR_RADIUS_M)     /* I_w2 */
 #define STEER_INERTIA (0.3333 * FRONT_MASS_KG * FRONT_RADIUS_M * FRONT_RADIUS_M)   /* J_w1 */
 
-void thesis_c_loop_init(struct thesis_c_loop* loop, float stiffness_N_per_m, float damping_Ns_per_m,
-                        float servo_stiffness_Nm_per_rad, float period_s, float start_x_m, float start_y_m,
-                        float heading_rad, float goal_x_m, float goal_y_m) {
+void LOOP_INIT(loop_state* loop, real stiffness_N_per_m, real damping_Ns_per_m,
+                        real servo_stiffness_Nm_per_rad, real period_s, real start_x_m, real start_y_m,
+                        real heading_rad, real goal_x_m, real goal_y_m) {
   loop->stiffness_N_per_m = stiffness_N_per_m;
   loop->damping_Ns_per_m = damping_Ns_per_m;
   loop->servo_stiffness_Nm_per_rad = servo_stiffness_Nm_per_rad;
@@ -62,46 +79,46 @@ void thesis_c_loop_init(struct thesis_c_loop* loop, float stiffness_N_per_m, flo
 
 /* Block A: wheel rates and steering command for a body-frame velocity. */
 struct wheel_command {
-  float omega[3]; /* front, left rear, right rear, rad/s */
-  float yaw_rate_radps;
-  float steer_cmd_rad;
+  real omega[3]; /* front, left rear, right rear, rad/s */
+  real yaw_rate_radps;
+  real steer_cmd_rad;
 };
 
-static struct wheel_command block_a(float vx, float vy) {
+static struct wheel_command block_a(real vx, real vy) {
   struct wheel_command k;
   k.yaw_rate_radps = vy / REAR_TO_CM_M;                                 /* 3.37 */
   k.omega[1] = (vx - 0.5 * TRACK_M * k.yaw_rate_radps) / REAR_RADIUS_M; /* 3.35 */
-  const float front_lateral = vy + CM_TO_FRONT_M * k.yaw_rate_radps;
+  const real front_lateral = vy + CM_TO_FRONT_M * k.yaw_rate_radps;
   k.omega[0] = sqrt(vx * vx + front_lateral * front_lateral) / FRONT_RADIUS_M;                             /* 3.38 */
   k.omega[2] = (vx + 0.5 * TRACK_M * k.yaw_rate_radps) / REAR_RADIUS_M;                                    /* 3.36 */
-  k.steer_cmd_rad = (vx == 0.0f && vy == 0.0f) ? 0.0f : (float)atan2(vy * WHEELBASE_M, vx * REAR_TO_CM_M); /* 3.34 */
+  k.steer_cmd_rad = (vx == 0.0f && vy == 0.0f) ? 0.0f : (real)atan2(vy * WHEELBASE_M, vx * REAR_TO_CM_M); /* 3.34 */
   return k;
 }
 
 /* Block B's results: forces on the wheels and the drive torque. */
 struct wheel_loads {
-  float reaction[6]; /* F_x1, F_y1, F_x2, F_y2, F_x3, F_y3 */
-  float friction[6]; /* G_x1, G_y1, G_x2, G_y2, G_x3, G_y3 */
-  float drive_torque_Nm;
+  real reaction[6]; /* F_x1, F_y1, F_x2, F_y2, F_x3, F_y3 */
+  real friction[6]; /* G_x1, G_y1, G_x2, G_y2, G_x3, G_y3 */
+  real drive_torque_Nm;
 };
 
 /* Solves the n = 5 system held in the augmented m[5][6] in place (the
  * solution ends in column 5); returns 0 when a pivot vanishes. */
-static int solve_augmented_5(float m[5][6]) {
+static int solve_augmented_5(real m[5][6]) {
   for (int col = 0; col < 4; ++col) {
     int best = col;
-    float best_abs = fabsf(m[col][col]);
+    real best_abs = REAL_ABS(m[col][col]);
     for (int row = col + 1; row < 5; ++row)
-      if (fabsf(m[row][col]) > best_abs) best_abs = fabsf(m[row][col]), best = row;
+      if (REAL_ABS(m[row][col]) > best_abs) best_abs = REAL_ABS(m[row][col]), best = row;
     if (!(best_abs > 0.0f)) return 0;
     if (best != col)
       for (int k = col; k < 6; ++k) {
-        const float t = m[col][k];
+        const real t = m[col][k];
         m[col][k] = m[best][k];
         m[best][k] = t;
       }
     for (int row = col + 1; row < 5; ++row) {
-      const float factor = m[row][col] / m[col][col];
+      const real factor = m[row][col] / m[col][col];
       m[row][col] = 0.0f;
       for (int k = col + 1; k < 6; ++k) m[row][k] -= m[col][k] * factor;
     }
@@ -109,41 +126,41 @@ static int solve_augmented_5(float m[5][6]) {
   if (m[4][4] == 0.0f) return 0;
   m[4][5] /= m[4][4];
   for (int row = 3; row >= 0; --row) {
-    float acc = 0.0f;
+    real acc = 0.0f;
     for (int k = row + 1; k < 5; ++k) acc += m[row][k] * m[k][5];
     m[row][5] = (m[row][5] - acc) / m[row][row];
   }
   return 1;
 }
 
-static struct wheel_loads block_b(float ax, float ay, float omega2, float yaw_rate, float steer) {
-  const float s = sin(steer), c = cos(steer);
-  /* Appendix B's q-constants (float, as the listing stores them). */
-  const float q1 = 1.0 / FRAME_MASS_KG;
-  const float q2 = REAR_TO_CM_M * TRACK_M / (2.0 * FRAME_YAW_INERTIA);
-  const float q3 = TRACK_M * TRACK_M / (4.0 * FRAME_YAW_INERTIA);
-  const float q4 = CM_TO_FRONT_M * TRACK_M / (2.0 * FRAME_YAW_INERTIA);
-  const float q5 = REAR_TO_CM_M * REAR_TO_CM_M / FRAME_YAW_INERTIA;
-  const float q6 = q2;
-  const float q7 = REAR_RADIUS_M * REAR_RADIUS_M / (REAR_SPIN_INERTIA + REAR_MASS_KG * REAR_RADIUS_M * REAR_RADIUS_M);
-  const float q8 = q1 + q7;
-  const float q9 = REAR_TO_CM_M * CM_TO_FRONT_M / FRAME_YAW_INERTIA;
-  const float q10 = q1 - q9;
-  const float q11 = TRACK_M * CM_TO_FRONT_M / (2.0 * FRAME_YAW_INERTIA);
-  const float q12 = CM_TO_FRONT_M * CM_TO_FRONT_M / FRAME_YAW_INERTIA;
-  const float front_den = FRONT_SPIN_INERTIA + FRONT_MASS_KG * FRONT_RADIUS_M * FRONT_RADIUS_M;
-  const float q13 = FRONT_RADIUS_M * FRONT_RADIUS_M / front_den;
-  const float q14 = q13 / FRONT_RADIUS_M;
-  const float q15 = FRONT_MASS_KG * FRONT_RADIUS_M / front_den;
-  const float q16 = REAR_SPIN_INERTIA / (REAR_SPIN_INERTIA + REAR_MASS_KG * REAR_RADIUS_M * REAR_RADIUS_M);
-  const float q18 = FRONT_SPIN_INERTIA / front_den;
-  const float q26 = REAR_MASS_KG * REAR_RADIUS_M / REAR_RADIUS_M;
-  const float q27 = FRONT_MASS_KG * FRONT_RADIUS_M / FRONT_RADIUS_M;
-  const float q28 = q15 / q14;
-  const float w2 = yaw_rate * yaw_rate;
+static struct wheel_loads block_b(real ax, real ay, real omega2, real yaw_rate, real steer) {
+  const real s = sin(steer), c = cos(steer);
+  /* Appendix B's q-constants (real, as the listing stores them). */
+  const real q1 = 1.0 / FRAME_MASS_KG;
+  const real q2 = REAR_TO_CM_M * TRACK_M / (2.0 * FRAME_YAW_INERTIA);
+  const real q3 = TRACK_M * TRACK_M / (4.0 * FRAME_YAW_INERTIA);
+  const real q4 = CM_TO_FRONT_M * TRACK_M / (2.0 * FRAME_YAW_INERTIA);
+  const real q5 = REAR_TO_CM_M * REAR_TO_CM_M / FRAME_YAW_INERTIA;
+  const real q6 = q2;
+  const real q7 = REAR_RADIUS_M * REAR_RADIUS_M / (REAR_SPIN_INERTIA + REAR_MASS_KG * REAR_RADIUS_M * REAR_RADIUS_M);
+  const real q8 = q1 + q7;
+  const real q9 = REAR_TO_CM_M * CM_TO_FRONT_M / FRAME_YAW_INERTIA;
+  const real q10 = q1 - q9;
+  const real q11 = TRACK_M * CM_TO_FRONT_M / (2.0 * FRAME_YAW_INERTIA);
+  const real q12 = CM_TO_FRONT_M * CM_TO_FRONT_M / FRAME_YAW_INERTIA;
+  const real front_den = FRONT_SPIN_INERTIA + FRONT_MASS_KG * FRONT_RADIUS_M * FRONT_RADIUS_M;
+  const real q13 = FRONT_RADIUS_M * FRONT_RADIUS_M / front_den;
+  const real q14 = q13 / FRONT_RADIUS_M;
+  const real q15 = FRONT_MASS_KG * FRONT_RADIUS_M / front_den;
+  const real q16 = REAR_SPIN_INERTIA / (REAR_SPIN_INERTIA + REAR_MASS_KG * REAR_RADIUS_M * REAR_RADIUS_M);
+  const real q18 = FRONT_SPIN_INERTIA / front_den;
+  const real q26 = REAR_MASS_KG * REAR_RADIUS_M / REAR_RADIUS_M;
+  const real q27 = FRONT_MASS_KG * FRONT_RADIUS_M / FRONT_RADIUS_M;
+  const real q28 = q15 / q14;
+  const real w2 = yaw_rate * yaw_rate;
 
   /* Eq. 3.56: unknowns F_x1, F_y1, F_x2, F_y2 (= F_y3), F_x3. */
-  float m[5][6] = {
+  real m[5][6] = {
       {c, -s, 1.0f, 0.0f, 1.0f, FRAME_MASS_KG * ax},
       {s, c, 0.0f, 2.0f, 0.0f, FRAME_MASS_KG * ay},
       {q1 * c - q4 * s, -q1 * s - q4 * c, q3 + q8, 2 * q2, q1 - q3, -REAR_TO_CM_M * w2},
@@ -152,7 +169,7 @@ static struct wheel_loads block_b(float ax, float ay, float omega2, float yaw_ra
   };
   struct wheel_loads out = {{0}, {0}, 0.0f};
   if (!solve_augmented_5(m)) return out;
-  const float fx1 = m[0][5], fy1 = m[1][5], fx2 = m[2][5], fy2 = m[3][5], fx3 = m[4][5];
+  const real fx1 = m[0][5], fy1 = m[1][5], fx2 = m[2][5], fy2 = m[3][5], fx3 = m[4][5];
   out.reaction[0] = fx1, out.reaction[1] = fy1, out.reaction[2] = fx2;
   out.reaction[3] = fy2, out.reaction[4] = fx3, out.reaction[5] = fy2; /* 3.55 */
 
@@ -176,16 +193,16 @@ static struct wheel_loads block_b(float ax, float ay, float omega2, float yaw_ra
 
 /* Block C's results. */
 struct frame_accel {
-  float accel[2];  /* a_x, a_y, body frame */
-  float yaw_accel; /* theta-ddot, eq. 3.48 */
-  float wheel_accel[3];
+  real accel[2];  /* a_x, a_y, body frame */
+  real yaw_accel; /* theta-ddot, eq. 3.48 */
+  real wheel_accel[3];
 };
 
-static struct frame_accel block_c(const struct wheel_loads* f, float steer) {
-  const float q1 = 1.0 / FRAME_MASS_KG;
-  const float s = sin(steer), c = cos(steer);
-  const float fx1 = f->reaction[0], fy1 = f->reaction[1], fx2 = f->reaction[2], fy2 = f->reaction[3];
-  const float fx3 = f->reaction[4], fy3 = f->reaction[5];
+static struct frame_accel block_c(const struct wheel_loads* f, real steer) {
+  const real q1 = 1.0 / FRAME_MASS_KG;
+  const real s = sin(steer), c = cos(steer);
+  const real fx1 = f->reaction[0], fy1 = f->reaction[1], fx2 = f->reaction[2], fy2 = f->reaction[3];
+  const real fx3 = f->reaction[4], fy3 = f->reaction[5];
   struct frame_accel a;
   a.accel[0] = q1 * fx2 + q1 * fx3 + q1 * fx1 * c - q1 * fy1 * s; /* 3.46 */
   a.accel[1] = 2.0 * q1 * fy2 + q1 * fx1 * s + q1 * fy1 * c;      /* 3.47 */
@@ -197,42 +214,42 @@ static struct frame_accel block_c(const struct wheel_loads* f, float steer) {
   return a;
 }
 
-void thesis_c_loop_period(struct thesis_c_loop* loop) {
-  const float dt = loop->period_s;
+void LOOP_PERIOD(loop_state* loop) {
+  const real dt = loop->period_s;
   /* Impedance law, target velocity zero (eq. 4.1 as TRAJ.C writes it). */
-  const float accel_world_x = (loop->stiffness_N_per_m / FRAME_MASS_KG) * (loop->goal_m[0] - loop->position_m[0]) +
+  const real accel_world_x = (loop->stiffness_N_per_m / FRAME_MASS_KG) * (loop->goal_m[0] - loop->position_m[0]) +
                               (loop->damping_Ns_per_m / FRAME_MASS_KG) * (0.0f - loop->velocity_mps[0]);
-  const float accel_world_y = (loop->stiffness_N_per_m / FRAME_MASS_KG) * (loop->goal_m[1] - loop->position_m[1]) +
+  const real accel_world_y = (loop->stiffness_N_per_m / FRAME_MASS_KG) * (loop->goal_m[1] - loop->position_m[1]) +
                               (loop->damping_Ns_per_m / FRAME_MASS_KG) * (0.0f - loop->velocity_mps[1]);
-  const float th = loop->heading_rad;
-  float vx = loop->velocity_mps[0] * cos(th) + loop->velocity_mps[1] * sin(th);
-  float vy = loop->velocity_mps[1] * cos(th) - loop->velocity_mps[0] * sin(th);
-  const float ax_cmd = accel_world_x * cos(th) + accel_world_y * sin(th);
-  const float ay_cmd = accel_world_y * cos(th) - accel_world_x * sin(th);
+  const real th = loop->heading_rad;
+  real vx = loop->velocity_mps[0] * cos(th) + loop->velocity_mps[1] * sin(th);
+  real vy = loop->velocity_mps[1] * cos(th) - loop->velocity_mps[0] * sin(th);
+  const real ax_cmd = accel_world_x * cos(th) + accel_world_y * sin(th);
+  const real ay_cmd = accel_world_y * cos(th) - accel_world_x * sin(th);
 
   const struct wheel_command k = block_a(vx, vy);
 
   /* PD steering servo, b_s = 5 sqrt(k_s J_w1). */
-  const float ks = loop->servo_stiffness_Nm_per_rad;
-  const float bs = 5. * sqrt(ks * STEER_INERTIA);
-  const float steer_accel =
+  const real ks = loop->servo_stiffness_Nm_per_rad;
+  const real bs = 5. * sqrt(ks * STEER_INERTIA);
+  const real steer_accel =
       (ks / STEER_INERTIA) * (k.steer_cmd_rad - loop->steer_rad) - (bs / STEER_INERTIA) * loop->steer_rate_radps;
   loop->steer_rate_radps = loop->steer_rate_radps + steer_accel * dt;
   loop->steer_rad = loop->steer_rad + loop->steer_rate_radps * dt + 0.5 * steer_accel * dt * dt;
-  const float steer = loop->steer_rad;
+  const real steer = loop->steer_rad;
 
   const struct wheel_loads loads = block_b(ax_cmd, ay_cmd, k.omega[1], k.yaw_rate_radps, steer);
   loop->drive_torque_Nm = loads.drive_torque_Nm;
   const struct frame_accel acc = block_c(&loads, steer);
-  float omega[3];
+  real omega[3];
   for (int i = 0; i < 3; ++i) omega[i] = k.omega[i] + acc.wheel_accel[i] * dt;
 
   /* Block D: yaw rate from the rear wheels, velocity from the front one;
    * the yaw acceleration from the rear axle's lateral constraint. */
-  const float yaw_rate = (REAR_RADIUS_M * omega[2] - REAR_RADIUS_M * omega[1]) / TRACK_M;
-  const float yaw_accel =
+  const real yaw_rate = (REAR_RADIUS_M * omega[2] - REAR_RADIUS_M * omega[1]) / TRACK_M;
+  const real yaw_accel =
       (acc.accel[1] - 0.5 * TRACK_M * yaw_rate * yaw_rate - REAR_RADIUS_M * omega[1] * yaw_rate) / REAR_TO_CM_M;
-  const float sd = sin(steer), cd = cos(steer);
+  const real sd = sin(steer), cd = cos(steer);
   vx = FRONT_RADIUS_M * omega[0] * cd;
   vy = FRONT_RADIUS_M * omega[0] * sd - CM_TO_FRONT_M * yaw_rate;
 
@@ -242,10 +259,10 @@ void thesis_c_loop_period(struct thesis_c_loop* loop) {
   loop->body_accumulated_m[0] = loop->body_accumulated_m[0] + vx * dt + 0.5 * acc.accel[0] * dt * dt;
   loop->body_accumulated_m[1] = loop->body_accumulated_m[1] + vy * dt + 0.5 * acc.accel[1] * dt * dt;
   loop->heading_rad = loop->heading_rad + yaw_rate * dt + 0.5 * yaw_accel * dt * dt;
-  const float thn = loop->heading_rad;
+  const real thn = loop->heading_rad;
   loop->velocity_mps[0] = vx * cos(thn) - vy * sin(thn);
   loop->velocity_mps[1] = vx * sin(thn) + vy * cos(thn);
-  const float x = loop->body_accumulated_m[0], y = loop->body_accumulated_m[1];
+  const real x = loop->body_accumulated_m[0], y = loop->body_accumulated_m[1];
   loop->position_m[0] = x * cos(thn) - y * sin(thn) + loop->start_m[0];
   loop->position_m[1] = x * sin(thn) + y * cos(thn) + loop->start_m[1];
 }

@@ -10,22 +10,26 @@
 extern "C" {
 #endif
 
-/* The loop's variables, all float as in TRAJ.C. World frame (T, Q) for
- * position and velocity, body frame for the accumulated x, y. */
+/* The loop's variables, float as in TRAJ.C (REAL double in the _double
+ * variant). World frame (T, Q) for position and velocity, body frame for the
+ * accumulated x, y. */
+#define THESIS_C_LOOP_FIELDS(REAL)                                         \
+  REAL stiffness_N_per_m;          /* K of eq. 4.1 (TRAJ.C kp) */           \
+  REAL damping_Ns_per_m;           /* B of eq. 4.1 (kv) */                  \
+  REAL servo_stiffness_Nm_per_rad; /* k_s of the steering servo (ks) */     \
+  REAL period_s;                   /* dt */                                 \
+  REAL goal_m[2];                  /* R_D */                                \
+  REAL start_m[2];                 /* where the body-frame accumulation starts */ \
+  REAL position_m[2];              /* X, Y */                               \
+  REAL velocity_mps[2];            /* V_T, V_Q */                           \
+  REAL body_accumulated_m[2];      /* x, y */                               \
+  REAL heading_rad;                /* theta */                              \
+  REAL steer_rad;                  /* delta */                              \
+  REAL steer_rate_radps;           /* delta-dot */                          \
+  REAL drive_torque_Nm;            /* tau_1 of the last period */
+
 struct thesis_c_loop {
-  float stiffness_N_per_m;          /* K of eq. 4.1 (TRAJ.C kp) */
-  float damping_Ns_per_m;           /* B of eq. 4.1 (kv) */
-  float servo_stiffness_Nm_per_rad; /* k_s of the steering servo (ks) */
-  float period_s;                   /* dt */
-  float goal_m[2];                  /* R_D */
-  float start_m[2];                 /* where the body-frame accumulation starts */
-  float position_m[2];              /* X, Y */
-  float velocity_mps[2];            /* V_T, V_Q */
-  float body_accumulated_m[2];      /* x, y */
-  float heading_rad;                /* theta */
-  float steer_rad;                  /* delta */
-  float steer_rate_radps;           /* delta-dot */
-  float drive_torque_Nm;            /* tau_1 of the last period */
+  THESIS_C_LOOP_FIELDS(float)
 };
 
 /* At rest at start_m, heading heading_rad, steering straight. */
@@ -36,6 +40,16 @@ void thesis_c_loop_init(struct thesis_c_loop* loop, float stiffness_N_per_m, flo
 /* One control period: impedance law, Block A, servo, Block B, Block C,
  * wheel rates, Block D, integration. */
 void thesis_c_loop_period(struct thesis_c_loop* loop);
+
+/* The same loop, the same source compiled with double variables: what
+ * precision alone costs (BM_ThesisLoopCDouble). */
+struct thesis_c_loop_double {
+  THESIS_C_LOOP_FIELDS(double)
+};
+void thesis_c_loop_double_init(struct thesis_c_loop_double* loop, double stiffness_N_per_m, double damping_Ns_per_m,
+                               double servo_stiffness_Nm_per_rad, double period_s, double start_x_m,
+                               double start_y_m, double heading_rad, double goal_x_m, double goal_y_m);
+void thesis_c_loop_double_period(struct thesis_c_loop_double* loop);
 
 #ifdef __cplusplus
 }
