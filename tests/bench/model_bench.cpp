@@ -168,17 +168,15 @@ void run_c_loop(benchmark::State& state, Start start, Period period) {
 
 // The same loop in C, single precision, with the arithmetic of Appendix D's
 // printed loop (thesis_loop_c_baseline.c): the yardstick of BM_ThesisLoopStep.
-void BM_ThesisLoopC(benchmark::State& state) {
-  run_c_loop<thesis_c_loop>(state, start_c_loop, thesis_c_loop_period);
-}
+void BM_ThesisLoopC(benchmark::State& state) { run_c_loop<thesis_c_loop>(state, start_c_loop, thesis_c_loop_period); }
 BENCHMARK(BM_ThesisLoopC);
 
 // The same C source with double variables (THESIS_C_LOOP_DOUBLE): beside
 // BM_ThesisLoopC, what precision alone costs the printed loop.
 void BM_ThesisLoopCDouble(benchmark::State& state) {
   auto start = [](thesis_c_loop_double& loop) {
-    thesis_c_loop_double_init(&loop, kThesisStiffness_N_per_m, kThesisDamping_Ns_per_m, 0.5, 0.01, 1.0, 1.0, 0.0,
-                              10.0, 10.0);
+    thesis_c_loop_double_init(&loop, kThesisStiffness_N_per_m, kThesisDamping_Ns_per_m, 0.5, 0.01, 1.0, 1.0, 0.0, 10.0,
+                              10.0);
   };
   run_c_loop<thesis_c_loop_double>(state, start, thesis_c_loop_double_period);
 }

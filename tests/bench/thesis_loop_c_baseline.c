@@ -58,9 +58,8 @@ typedef struct thesis_c_loop loop_state;
 #define REAR_SPIN_INERTIA (0.5 * REAR_MASS_KG * REAR_RADIUS_M * REAR_RADIUS_M)     /* I_w2 */
 #define STEER_INERTIA (0.3333 * FRONT_MASS_KG * FRONT_RADIUS_M * FRONT_RADIUS_M)   /* J_w1 */
 
-void LOOP_INIT(loop_state* loop, real stiffness_N_per_m, real damping_Ns_per_m,
-                        real servo_stiffness_Nm_per_rad, real period_s, real start_x_m, real start_y_m,
-                        real heading_rad, real goal_x_m, real goal_y_m) {
+void LOOP_INIT(loop_state* loop, real stiffness_N_per_m, real damping_Ns_per_m, real servo_stiffness_Nm_per_rad,
+               real period_s, real start_x_m, real start_y_m, real heading_rad, real goal_x_m, real goal_y_m) {
   loop->stiffness_N_per_m = stiffness_N_per_m;
   loop->damping_Ns_per_m = damping_Ns_per_m;
   loop->servo_stiffness_Nm_per_rad = servo_stiffness_Nm_per_rad;
@@ -91,7 +90,7 @@ static struct wheel_command block_a(real vx, real vy) {
   const real front_lateral = vy + CM_TO_FRONT_M * k.yaw_rate_radps;
   k.omega[0] = sqrt(vx * vx + front_lateral * front_lateral) / FRONT_RADIUS_M;                             /* 3.38 */
   k.omega[2] = (vx + 0.5 * TRACK_M * k.yaw_rate_radps) / REAR_RADIUS_M;                                    /* 3.36 */
-  k.steer_cmd_rad = (vx == 0.0f && vy == 0.0f) ? 0.0f : (real)atan2(vy * WHEELBASE_M, vx * REAR_TO_CM_M); /* 3.34 */
+  k.steer_cmd_rad = (vx == 0.0f && vy == 0.0f) ? 0.0f : (real)atan2(vy * WHEELBASE_M, vx * REAR_TO_CM_M);  /* 3.34 */
   return k;
 }
 
@@ -218,9 +217,9 @@ void LOOP_PERIOD(loop_state* loop) {
   const real dt = loop->period_s;
   /* Impedance law, target velocity zero (eq. 4.1 as TRAJ.C writes it). */
   const real accel_world_x = (loop->stiffness_N_per_m / FRAME_MASS_KG) * (loop->goal_m[0] - loop->position_m[0]) +
-                              (loop->damping_Ns_per_m / FRAME_MASS_KG) * (0.0f - loop->velocity_mps[0]);
+                             (loop->damping_Ns_per_m / FRAME_MASS_KG) * (0.0f - loop->velocity_mps[0]);
   const real accel_world_y = (loop->stiffness_N_per_m / FRAME_MASS_KG) * (loop->goal_m[1] - loop->position_m[1]) +
-                              (loop->damping_Ns_per_m / FRAME_MASS_KG) * (0.0f - loop->velocity_mps[1]);
+                             (loop->damping_Ns_per_m / FRAME_MASS_KG) * (0.0f - loop->velocity_mps[1]);
   const real th = loop->heading_rad;
   real vx = loop->velocity_mps[0] * cos(th) + loop->velocity_mps[1] * sin(th);
   real vy = loop->velocity_mps[1] * cos(th) - loop->velocity_mps[0] * sin(th);

@@ -13,19 +13,19 @@ extern "C" {
 /* The loop's variables, float as in TRAJ.C (REAL double in the _double
  * variant). World frame (T, Q) for position and velocity, body frame for the
  * accumulated x, y. */
-#define THESIS_C_LOOP_FIELDS(REAL)                                         \
-  REAL stiffness_N_per_m;          /* K of eq. 4.1 (TRAJ.C kp) */           \
-  REAL damping_Ns_per_m;           /* B of eq. 4.1 (kv) */                  \
-  REAL servo_stiffness_Nm_per_rad; /* k_s of the steering servo (ks) */     \
-  REAL period_s;                   /* dt */                                 \
-  REAL goal_m[2];                  /* R_D */                                \
+#define THESIS_C_LOOP_FIELDS(REAL)                                                \
+  REAL stiffness_N_per_m;          /* K of eq. 4.1 (TRAJ.C kp) */                 \
+  REAL damping_Ns_per_m;           /* B of eq. 4.1 (kv) */                        \
+  REAL servo_stiffness_Nm_per_rad; /* k_s of the steering servo (ks) */           \
+  REAL period_s;                   /* dt */                                       \
+  REAL goal_m[2];                  /* R_D */                                      \
   REAL start_m[2];                 /* where the body-frame accumulation starts */ \
-  REAL position_m[2];              /* X, Y */                               \
-  REAL velocity_mps[2];            /* V_T, V_Q */                           \
-  REAL body_accumulated_m[2];      /* x, y */                               \
-  REAL heading_rad;                /* theta */                              \
-  REAL steer_rad;                  /* delta */                              \
-  REAL steer_rate_radps;           /* delta-dot */                          \
+  REAL position_m[2];              /* X, Y */                                     \
+  REAL velocity_mps[2];            /* V_T, V_Q */                                 \
+  REAL body_accumulated_m[2];      /* x, y */                                     \
+  REAL heading_rad;                /* theta */                                    \
+  REAL steer_rad;                  /* delta */                                    \
+  REAL steer_rate_radps;           /* delta-dot */                                \
   REAL drive_torque_Nm;            /* tau_1 of the last period */
 
 struct thesis_c_loop {
@@ -47,8 +47,8 @@ struct thesis_c_loop_double {
   THESIS_C_LOOP_FIELDS(double)
 };
 void thesis_c_loop_double_init(struct thesis_c_loop_double* loop, double stiffness_N_per_m, double damping_Ns_per_m,
-                               double servo_stiffness_Nm_per_rad, double period_s, double start_x_m,
-                               double start_y_m, double heading_rad, double goal_x_m, double goal_y_m);
+                               double servo_stiffness_Nm_per_rad, double period_s, double start_x_m, double start_y_m,
+                               double heading_rad, double goal_x_m, double goal_y_m);
 void thesis_c_loop_double_period(struct thesis_c_loop_double* loop);
 
 #ifdef __cplusplus
