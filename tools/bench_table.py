@@ -128,7 +128,11 @@ def main():
         if b is not None:
             t = to_ns(b, "real_time")
             aim = VIDEO_AIMS_S[arg] * 1e9
-            out.append(f"| 90 s run to a {view}-view MP4 (wall) | {fmt_time(t)} | aim {fmt_time(aim)} | "
+            # Wall time is what the user waits for; the CPU time of trike and
+            # ffmpeg together says what 2 cores of its own would allow.
+            cpu = b.get("cpu_s_with_ffmpeg")
+            cpu_note = f" ({num(cpu)} s CPU with ffmpeg)" if cpu is not None else ""
+            out.append(f"| 90 s run to a {view}-view MP4 (wall) | {fmt_time(t)}{cpu_note} | aim {fmt_time(aim)} | "
                        f"{t / aim:.2f} | ≤ 1.0: {'met' if t <= aim else 'not met'} |")
     sweep = load(os.path.join(w, "sweep.json"))
     if sweep:
