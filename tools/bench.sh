@@ -54,6 +54,10 @@ work="$(mktemp -d "${TMPDIR:-/tmp}/trike-bench.XXXXXX")"
 trap 'rm -rf "$work"' EXIT
 cd "$root"
 load_before="$(cut -d' ' -f1-3 /proc/loadavg)"
+# Uncommitted changes to what is measured (the README, which receives the
+# table, aside), as they stand when the run starts.
+dirty=false
+[ -z "$(git status --porcelain --untracked-files=no -- . ':!README.md' 2>/dev/null)" ] || dirty=true
 
 # --- Google Benchmarks -------------------------------------------------------
 # Repetitions interleaved at random, so that a baseline and its aim share the
@@ -115,8 +119,6 @@ cat > "$work/batch.json" <<EOF
 EOF
 
 # --- The table ---------------------------------------------------------------------
-dirty=false
-[ -z "$(git status --porcelain --untracked-files=no 2>/dev/null)" ] || dirty=true
 python3 - "$work/machine.json" <<PY
 import json, sys
 json.dump({"date": "$(date -u '+%Y-%m-%d')", "commit": "$(git rev-parse --short HEAD 2>/dev/null || echo unknown)",
