@@ -22,7 +22,7 @@ trike_add_test(reference_dynamics_test SOURCES reference_dynamics_test.cpp LIBS 
 trike_add_test(feasible_accel_test SOURCES feasible_accel_test.cpp LIBS trike_model)
 trike_add_test(exact_plant_test SOURCES exact_plant_test.cpp LIBS trike_controller)
 trike_add_test(scene_test SOURCES scene_test.cpp LIBS trike_scene trike_recording)
-trike_add_test(runner_test SOURCES runner_test.cpp LIBS trike_runner)
+trike_add_test(runner_test SOURCES runner_test.cpp LIBS trike_runner trike_recording)
 
 # The installed package consumed by tests/downstream (a separate CMake
 # project): cmake --install into a temporary prefix, find_package(trike
@@ -71,7 +71,7 @@ add_dependencies(bad_input_test trike)
 trike_add_test(output_safety_test SOURCES output_safety_test.cpp)
 target_compile_definitions(output_safety_test PRIVATE TRIKE_EXECUTABLE="$<TARGET_FILE:trike>")
 add_dependencies(output_safety_test trike)
-trike_add_test(numerical_fault_test SOURCES numerical_fault_test.cpp LIBS trike_runner)
+trike_add_test(numerical_fault_test SOURCES numerical_fault_test.cpp LIBS trike_runner trike_recording)
 trike_add_test(thesis_scenes_test SOURCES thesis_scenes_test.cpp LIBS trike_runner trike_scene)
 trike_add_test(export_test SOURCES export_test.cpp LIBS trike_export trike_bullet trike_scene)
 

@@ -11,7 +11,7 @@ add_library(trike_runner
 )
 trike_package_library(trike_runner runner)
 target_link_libraries(trike_runner
-  PUBLIC trike_controller trike_model trike_geometry trike_scene trike_recording nlohmann_json::nlohmann_json
+  PUBLIC trike_controller trike_model trike_geometry trike_scene nlohmann_json::nlohmann_json
   PRIVATE $<BUILD_INTERFACE:trike_warnings>)
 if(TRIKE_WITH_BULLET)
   # plant_factory.cpp registers the "bullet" plant and the raycast sensor.
