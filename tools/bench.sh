@@ -17,8 +17,8 @@
 #   10 000-run sweep    --shard 0/20 of tools/sweep_bench.sh's sweep at --jobs 2, times 20, against 240 s
 # DIR defaults to $TRIKE_BUILD_DIR or build/; it must hold a built trike
 # (src/cli/trike) and the benchmark binaries. Builds nothing. FILE defaults
-# to README.md; --print writes the table to standard output only. About 4
-# minutes on 2 cores. Not part of CI: the numbers are times of this machine.
+# to README.md; --print writes the table to standard output only. 5-7
+# minutes on 2 shared cores. Not part of CI: the numbers are times of this machine.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 usage() { sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//'; }
