@@ -21,7 +21,7 @@
 # minutes on 2 shared cores. Not part of CI: the numbers are times of this machine.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-usage() { sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,21p' "$0" | sed 's/^# \{0,1\}//'; }
 
 build="${TRIKE_BUILD_DIR:-$root/build}"
 readme="$root/README.md"
