@@ -141,7 +141,7 @@ TEST_P(BulletSolverChoice, MeetsTheStraightRunAndSteadyTurnClosedForms) {
   scene.bullet.solver = GetParam();
   const TricycleParams& p = scene.robot;
   {
-    BulletPlant plant(scene);
+    BulletPlant plant(bullet_plant_setup(scene));
     const double tau_Nm = 0.5, t_s = 5.0;
     run(plant, actuation(tau_Nm, 0.0), t_s);
     const double r1 = p.front_wheel_radius_m;
@@ -153,7 +153,7 @@ TEST_P(BulletSolverChoice, MeetsTheStraightRunAndSteadyTurnClosedForms) {
     EXPECT_LT(plant.world().mlcp_fallbacks(), 5000);  // of 5000 physics steps
   }
   {
-    BulletPlant plant(scene);
+    BulletPlant plant(bullet_plant_setup(scene));
     const double delta = 0.2;
     run(plant, actuation(0.0, delta), 0.2);
     run(plant, actuation(0.3, delta), 2.0);
@@ -179,7 +179,7 @@ INSTANTIATE_TEST_SUITE_P(PgsAndDantzig, BulletSolverChoice,
 TEST(BulletPlant, LemkeSolverDivergesIntoANumericalFault) {
   Scene scene = open_ground_scene(SteeringMode::Ideal);
   scene.bullet.solver = BulletSolver::MlcpLemke;
-  BulletPlant plant(scene);
+  BulletPlant plant(bullet_plant_setup(scene));
   EXPECT_THROW(run(plant, actuation(0.5, 0.0), 0.1), NumericalFault);
 }
 
@@ -192,7 +192,7 @@ TEST(BulletPlant, ResidualThresholdEndsTheSweepsEarly) {
     Scene scene = open_ground_scene(SteeringMode::Ideal);
     scene.bullet.solver_iterations = iterations;
     scene.bullet.residual_threshold_m2ps2 = threshold_m2ps2;
-    BulletPlant plant(scene);
+    BulletPlant plant(bullet_plant_setup(scene));
     run(plant, actuation(0.5, 0.2), 1.0);
     return plant.state().position_m;
   };
