@@ -106,6 +106,10 @@ add_subdirectory(controller)
 add_subdirectory(src/scene)
 if(TRIKE_WITH_BULLET)
   add_subdirectory(bullet_world)
+else()
+  # The scene holds the Bullet plant's settings in every build (a plain
+  # struct without Bullet's headers): its header is installed regardless.
+  install(FILES bullet_world/bullet_settings.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/trike/bullet_world)
 endif()
 add_subdirectory(src/runner)
 add_subdirectory(src/recording)

@@ -6,7 +6,7 @@
 #include <BulletDynamics/MLCPSolvers/btDantzigSolver.h>
 #include <BulletDynamics/MLCPSolvers/btLemkeSolver.h>
 
-#include "scene/input_error.hpp"
+#include "model/input_error.hpp"
 
 namespace trike {
 

@@ -42,7 +42,8 @@ int main() {
       if (!in_window) std::fprintf(stderr, "reach time %.17g s outside [25.6994, 26.4207] s\n", t_s);
       return in_window ? 0 : 1;
     }
-    plant.advance(controller.update(state, no_points), kControlPeriod_s);
+    // The exact plant needs only the actuation (tau_1, delta_r).
+    plant.advance(controller.update(state, no_points).actuation, kControlPeriod_s);
   }
   std::fprintf(stderr, "the goal was not reached in %g s\n", kDuration_s);
   return 1;
