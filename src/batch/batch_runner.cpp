@@ -8,15 +8,14 @@
 #include <memory>
 #include <mutex>
 #include <thread>
-#include <unistd.h>
 #include <cstdint>
 
+#include "recording/atomic_file.hpp"
 #include "recording/output_path.hpp"
 #include "recording/run_dir.hpp"
-#include "recording/text_format.hpp"
-#include "runner/plant_registry.hpp"
 #include "runner/outcome.hpp"
 #include "runner/plant_factory.hpp"
+#include "runner/plant_registry.hpp"
 #include "runner/runner.hpp"
 
 namespace trike::batch {
@@ -116,15 +115,6 @@ void validate_manifest(const nlohmann::json& m, const std::string& dir) {
         !std::all_of(r.at("values").begin(), r.at("values").end(), [](const nlohmann::json& v) { return v.is_string(); }))
       bad(where + ".values: expected one string per axis");
   }
-}
-
-// Copies through a temporary and a rename: a copy killed halfway leaves no
-// file cut short under the final name.
-void copy_file_atomically(const fs::path& from, const fs::path& to) {
-  fs::path temporary = to;
-  temporary += ".tmp." + std::to_string(static_cast<long long>(::getpid()));
-  fs::copy_file(from, temporary, fs::copy_options::overwrite_existing);
-  fs::rename(temporary, to);
 }
 
 const std::vector<std::string> kTopFiles = {"batch.json", "results.csv", "results.json"};
@@ -263,7 +253,7 @@ void link_plant_dir(const fs::path& from, const fs::path& to) {
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(from))
     if (e.is_regular_file() && !e.is_symlink() && e.path().filename() != "result.json" &&
-        e.path().filename().string().find(".tmp.") == std::string::npos)
+        e.path().filename().string().find(kTemporaryInfix) == std::string::npos)
       files.push_back(e.path());
   std::sort(files.begin(), files.end());
   files.push_back(from / "result.json");
@@ -352,7 +342,7 @@ std::vector<ResultRow> collect_rows(const std::string& out_dir, const nlohmann::
     const auto bullet = std::find_if(rows.begin() + static_cast<std::ptrdiff_t>(first), rows.end(),
                                      [](const ResultRow& r) { return r.plant == "bullet"; });
     if (bullet == rows.end() || !simulated(*bullet)) continue;
-    std::optional<TrajectoryPoints> bullet_points;
+    std::optional<PathSamples> bullet_points;
     try {
       bullet_points = read_trajectory_points((run_dir(out_dir, id) / "bullet" / "trajectory.csv").string());
     } catch (const InputError&) {
@@ -364,7 +354,7 @@ std::vector<ResultRow> collect_rows(const std::string& out_dir, const nlohmann::
     for (std::size_t k = first; k < rows.size(); ++k) {
       if (rows[k].plant == "bullet" || !simulated(rows[k])) continue;
       try {
-        const TrajectoryPoints points =
+        const PathSamples points =
             read_trajectory_points((run_dir(out_dir, id) / rows[k].plant / "trajectory.csv").string());
         set_bullet_deviations(rows[k], points, *bullet_points, bullet_reach);
       } catch (const InputError&) {

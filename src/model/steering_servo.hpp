@@ -8,7 +8,8 @@
 //            with b_s = 5 sqrt(k_s J_w1) as in TRAJ.C (damping ratio 2.5).
 
 #include <cmath>
-#include <numbers>
+
+#include "model/angle.hpp"
 
 namespace trike {
 
@@ -38,7 +39,7 @@ struct IdealSteerRamp {
   double to_rad = 0.0;  // from_rad + the short-way difference to the command
 
   static IdealSteerRamp toward(double from_rad, double steer_cmd_rad) {
-    return {from_rad, from_rad + std::remainder(steer_cmd_rad - from_rad, 2.0 * std::numbers::pi)};
+    return {from_rad, from_rad + wrap_to_pi(steer_cmd_rad - from_rad)};
   }
   double rate_radps(double dt_s) const { return (to_rad - from_rad) / dt_s; }
   // The set point after `step` of `steps` equal sub-steps of the period.

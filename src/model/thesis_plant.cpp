@@ -1,9 +1,9 @@
 #include "model/thesis_plant.hpp"
 
 #include <cmath>
-#include <numbers>
 #include <string>
 
+#include "model/angle.hpp"
 #include "model/kinematics.hpp"
 #include "model/numerical_fault.hpp"
 #include "model/thesis_dynamics.hpp"
@@ -20,12 +20,15 @@ ThesisPlant::ThesisPlant(const TricycleParams& robot, const SteeringServoParams&
       position_m_(start_position_m),
       body_accumulated_m_(Vec2::Zero()),
       heading_rad_(start_heading_rad),
-      rolling_velocity_body_mps_(Vec2::Zero()) {}
+      heading_to_world_(body_to_world(start_heading_rad)),
+      rolling_velocity_body_mps_(Vec2::Zero()),
+      dynamics_(robot) {}
 
 void ThesisPlant::reset() {
   position_m_ = start_position_m_;
   body_accumulated_m_ = Vec2::Zero();
   heading_rad_ = start_heading_rad_;
+  heading_to_world_ = body_to_world(start_heading_rad_);
   rolling_velocity_body_mps_ = Vec2::Zero();
   yaw_rate_radps_ = 0.0;
   steer_rad_ = 0.0;
@@ -38,7 +41,7 @@ PlanarState ThesisPlant::state() const {
   PlanarState s;
   s.position_m = position_m_;
   s.heading_rad = heading_rad_;
-  s.velocity_mps = body_to_world(heading_rad_) * rolling_velocity_body_mps_;
+  s.velocity_mps = heading_to_world_ * rolling_velocity_body_mps_;
   s.yaw_rate_radps = yaw_rate_radps_;
   s.steer_rad = steer_rad_;
   s.steer_rate_radps = steer_rate_radps_;
@@ -54,7 +57,7 @@ ResolvedCommand ThesisPlant::open_loop_command(const Actuation& actuation, doubl
   const double b = robot_.wheelbase_m, c = robot_.rear_axle_to_cm_m;
   // The steering rate the period's change of direction implies (the short way:
   // a command 2 pi away is the same wheel direction).
-  const double d = steer_rad_, d_dot = std::remainder(steer_rad_ - steer_before_rad, 2.0 * std::numbers::pi) / dt;
+  const double d = steer_rad_, d_dot = wrap_to_pi(steer_rad_ - steer_before_rad) / dt;
   const double rolling_speed = robot_.front_wheel_radius_m * u.block_a.omega1_radps;
   const Vec2 e(std::cos(d), (c / b) * std::sin(d)), e_prime(-std::sin(d), (c / b) * std::cos(d));
   const double w = u.block_a.yaw_rate_radps;
@@ -86,16 +89,19 @@ StepReport ThesisPlant::do_advance(const Actuation& actuation, double dt,
 
   const ResolvedCommand control = resolved ? *resolved : open_loop_command(actuation, steer_before, dt);
 
+  // Blocks B, C and D all read the new steering angle: its sine and cosine once.
+  const SinCos steer(steer_rad_);
+
   // 2. Block B at the new steering angle, fed the controller's resolved
   // acceleration and Block A outputs (TRAJ.C calls invdyn(ax, ay, ohm2, dqk, del)).
-  const ThesisInverseDynamicsInput in{control.accel_body_mps2, control.block_a.omega2_radps,
-                                      control.block_a.yaw_rate_radps, steer_rad_};
-  const ThesisInverseDynamicsOutput inv = thesis_inverse_dynamics(robot_, in);
+  const ThesisInverseDynamicsOutput inv =
+      dynamics_.block_b(dynamics_.block_b_system(control.block_a.omega2_radps, control.block_a.yaw_rate_radps, steer),
+                        control.accel_body_mps2);
   if (!inv.solved) throw NumericalFault("thesis loop: the 5x5 system of eq. 3.56 is singular at delta = " +
                                         std::to_string(steer_rad_) + " rad");
 
   // 3. Block C: returns the commanded acceleration by construction.
-  const ThesisAccelerations acc = thesis_forward_dynamics(robot_, inv.drive_torque_Nm, inv.forces, steer_rad_);
+  const ThesisAccelerations acc = dynamics_.block_c(inv.drive_torque_Nm, inv.forces, steer);
 
   // 4. Wheel rates: Block A's rates plus one Euler step of Block C's.
   const std::array<double, 3> block_a_rates{control.block_a.omega1_radps, control.block_a.omega2_radps,
@@ -104,8 +110,8 @@ StepReport ThesisPlant::do_advance(const Actuation& actuation, double dt,
 
   // 5. forkin(): yaw rate from the rear wheels, velocity from the front wheel,
   // yaw acceleration from the rear-axle lateral constraint (eq. 3.42).
-  const BodyTwist twist =
-      forward_kinematics_block_d(robot_, wheel_rate_radps_[0], wheel_rate_radps_[1], wheel_rate_radps_[2], steer_rad_);
+  const BodyTwist twist = forward_kinematics_block_d_sincos(robot_, wheel_rate_radps_[0], wheel_rate_radps_[1],
+                                                            wheel_rate_radps_[2], steer);
   yaw_rate_radps_ = twist.yaw_rate_radps;
   const double w = yaw_rate_radps_;
   const double yaw_accel = (acc.accel_body_mps2.y() - robot_.half_track_m() * w * w -
@@ -119,11 +125,12 @@ StepReport ThesisPlant::do_advance(const Actuation& actuation, double dt,
   const Vec2 loop_velocity = rolling_velocity_body_mps_ + a * dt;
   const Vec2 body_step = loop_velocity * dt + 0.5 * a * dt * dt;
   heading_rad_ += w * dt + 0.5 * yaw_accel * dt * dt;
+  heading_to_world_ = body_to_world(heading_rad_);  // also state()'s, until the next step
   if (options_.position == ThesisPositionIntegration::LiteralBody) {
     body_accumulated_m_ += body_step;
-    position_m_ = body_to_world(heading_rad_) * body_accumulated_m_ + start_position_m_;
+    position_m_ = heading_to_world_ * body_accumulated_m_ + start_position_m_;
   } else {
-    position_m_ += body_to_world(heading_rad_) * body_step;
+    position_m_ += heading_to_world_ * body_step;
   }
 
   if (!position_m_.allFinite() || !std::isfinite(heading_rad_) || !rolling_velocity_body_mps_.allFinite())

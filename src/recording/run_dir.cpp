@@ -1,19 +1,19 @@
 #include "recording/run_dir.hpp"
 
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <system_error>
 
+#include "recording/atomic_file.hpp"
 #include "recording/scene_toml.hpp"
 #include "recording/summary_json.hpp"
-#include "recording/text_format.hpp"
 #include "recording/trajectory_csv.hpp"
+#include "runner/outcome.hpp"
 
 namespace trike {
 
-void write_run_dir(const std::string& dir, const Scene& scene, const RunResult& result,
-                   const nlohmann::json& settings, bool with_trajectory) {
+void write_run_dir(const std::string& dir, const Scene& scene, const RunResult& result, const nlohmann::json& settings,
+                   bool with_trajectory) {
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(dir, ec);

@@ -73,7 +73,9 @@ PlantDescriptor bullet_descriptor() {
 #endif
   d.settings_json = [](const Scene& s) {
     nlohmann::json j = {{"physics_step_s", s.bullet.physics_step_s},
+                        {"solver", bullet_solver_name(s.bullet.solver)},
                         {"solver_iterations", s.bullet.solver_iterations},
+                        {"residual_threshold_m2ps2", s.bullet.residual_threshold_m2ps2},
                         {"friction", s.bullet.friction},
                         {"wheel_shape", s.bullet.wheel_shape == WheelShape::Sphere ? "sphere" : "cylinder"},
                         {"cm_height_m", s.bullet.cm_height_m},
@@ -85,7 +87,9 @@ PlantDescriptor bullet_descriptor() {
   };
   d.toml_table = [](const Scene& s) {
     return TomlTable{{"physics_step_s", s.bullet.physics_step_s},
+                     {"solver", bullet_solver_name(s.bullet.solver)},
                      {"solver_iterations", static_cast<long long>(s.bullet.solver_iterations)},
+                     {"residual_threshold_m2ps2", s.bullet.residual_threshold_m2ps2},
                      {"friction", s.bullet.friction},
                      {"wheel_shape", s.bullet.wheel_shape == WheelShape::Sphere ? "sphere" : "cylinder"},
                      {"cm_height_m", s.bullet.cm_height_m},
