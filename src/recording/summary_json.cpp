@@ -29,6 +29,12 @@ nlohmann::json summary_json(const Scene& scene, const RunSummary& summary, const
     obstacles.push_back({{"shape", kind}, {"outline_m", outline}, {"height_m", o.height_m}});
   }
 
+  // The robot as the scene set it, every parameter by its [robot] name
+  // (negative inertias: derived), so that the views draw this robot.
+  nlohmann::json robot = nlohmann::json::object();
+  TricycleParams params = scene.robot;
+  for (const std::string& name : tricycle_param_names()) robot[name] = *tricycle_param_field(params, name);
+
   nlohmann::json j;
   j["plant"] = summary.plant;
   j["scene"] = {{"name", scene.name},
@@ -38,7 +44,8 @@ nlohmann::json summary_json(const Scene& scene, const RunSummary& summary, const
                 {"goal_position_m", point(scene.goal_position_m)},
                 {"goal_tolerance_m", scene.goal_tolerance_m},
                 {"influence_radius_m", scene.repulsion.influence_radius_m},
-                {"obstacles", obstacles}};
+                {"obstacles", obstacles},
+                {"robot", robot}};
   j["outcome"] = to_string(summary.outcome);
   j["reason"] = or_null(summary.reason);
   j["reach_time_s"] = or_null(summary.reach_time_s);
