@@ -4,6 +4,7 @@
 // columns, summary.json with the scene), from a pose given as a function of
 // time. Closed forms only, so that every expected pixel can be worked out.
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -19,12 +20,21 @@ struct Disc {
   double x_m, y_m, radius_m, height_m = 0.5;
 };
 
+// A box, polygon or wall as summary.json carries it: its outline, any winding.
+struct Outline {
+  std::string shape;  // "box", "polygon", "wall"
+  std::vector<std::array<double, 2>> vertices_m;
+  double height_m = 0.5;
+};
+
 struct SyntheticScene {
   std::string name = "synthetic";
   double start_x_m = 1, start_y_m = 1, start_heading_deg = 0;
   double goal_x_m = 9, goal_y_m = 1;
   double influence_radius_m = 0.8;
   std::vector<Disc> obstacles;
+  std::vector<Outline> outlines;  // after the discs; never sensed
+  nlohmann::json robot = nullptr;  // scene.robot ([robot] names); null: omitted, as older summaries do
   double sensor_range_m = 0;  // > 0: sensed_* columns hold the closest obstacle point within range
 };
 
@@ -71,6 +81,11 @@ inline void write_synthetic_run(const std::filesystem::path& dir, const Syntheti
   nlohmann::json obstacles = nlohmann::json::array();
   for (const Disc& d : scene.obstacles)
     obstacles.push_back({{"center_m", {d.x_m, d.y_m}}, {"radius_m", d.radius_m}, {"height_m", d.height_m}});
+  for (const Outline& o : scene.outlines) {
+    nlohmann::json outline = nlohmann::json::array();
+    for (const auto& v : o.vertices_m) outline.push_back({v[0], v[1]});
+    obstacles.push_back({{"shape", o.shape}, {"outline_m", outline}, {"height_m", o.height_m}});
+  }
   nlohmann::json summary = {
       {"plant", plant},
       {"scene",
@@ -89,6 +104,7 @@ inline void write_synthetic_run(const std::filesystem::path& dir, const Syntheti
       {"duration_s", duration_s},
       {"control_period_s", dt_s},
       {"settings", {{"sensor", {{"rays", 24}, {"range_m", scene.sensor_range_m}}}}}};
+  if (!scene.robot.is_null()) summary["scene"]["robot"] = scene.robot;
   std::ofstream(dir / "summary.json") << summary.dump(2) << '\n';
 }
 

@@ -147,6 +147,134 @@ TEST_P(TopViewPixels, ObstacleBackgroundPathAndLegendWhereTheGeometrySaysTheyAre
 INSTANTIATE_TEST_SUITE_P(Backends, TopViewPixels, ::testing::ValuesIn(backends_under_test()),
                          [](const auto& info) { return std::string(backend_name(info.param)); });
 
+// World point `p` is at least `min_px` pixels from every grid line, so that a
+// probe there sees a fill, not a line drawn over it.
+bool off_grid(const TopLayout& L, const Vec2& p, float min_px) {
+  const auto clear = [&](double v) {
+    const double d = std::abs(v / L.tick_step_m - std::round(v / L.tick_step_m)) * L.tick_step_m * L.px_per_m;
+    return d >= min_px;
+  };
+  return clear(p.x()) && clear(p.y());
+}
+
+bool in_legend(const TopLayout& L, P2 p) {
+  return p.x >= L.legend_x0 - 2 && p.x <= L.legend_x1 + 2 && p.y >= L.legend_y0 - 2 && p.y <= L.legend_y1 + 2;
+}
+
+// A box and a U-shaped (non-convex) polygon, given clockwise, beside the
+// straight drive: each is filled exactly within its outline, the U's notch
+// included, which a fan over the whole outline would cover.
+TEST(TopViewShapes, BoxAndNonConvexPolygonFillTheirOutlinesOnly) {
+  TempDir tmp;
+  SyntheticScene scene = straight_scene();
+  scene.obstacles.clear();
+  scene.outlines = {
+      {"box", {{{2.0, 3.5}}, {{4.0, 3.5}}, {{4.0, 4.5}}, {{2.0, 4.5}}}, 0.4},
+      {"polygon",
+       {{{6.0, 2.5}}, {{6.0, 5.0}}, {{6.7, 5.0}}, {{6.7, 3.2}}, {{7.8, 3.2}}, {{7.8, 5.0}}, {{8.5, 5.0}}, {{8.5, 2.5}}},
+       1.0},
+  };
+  write_synthetic_run(tmp.path() / "run", scene, "thesis", 8.0, 0.01, straight_line(1.0, 9.0, 1.0, 8.0));
+  RenderOptions options;
+  options.width = 640, options.height = 420;
+  Renderer renderer(load_runs(tmp.path() / "run"), options);
+  const Image& image = renderer.frame(8.0);
+  const TopLayout& L = *renderer.top_layout();
+  const Rgb obstacle = to_rgb(style::kObstacle);
+  // 4 px from an edge: clear of the 1.2 px edge line (centred on the outline)
+  // and its 1 px anti-aliased fringe, on either side.
+  const double in = 4.0 / L.px_per_m;
+  struct Probe {
+    Vec2 at_m;
+    bool inside;
+  };
+  const std::vector<Probe> probes = {
+      // Box: inside at each edge, just outside each edge.
+      {{2.0 + in, 4.0}, true}, {{4.0 - in, 4.0}, true}, {{3.0, 3.5 + in}, true}, {{3.0, 4.5 - in}, true},
+      {{2.0 - in, 4.0}, false}, {{4.0 + in, 4.0}, false}, {{3.0, 3.5 - in}, false}, {{3.0, 4.5 + in}, false},
+      // U: both arms, the base, and the notch between the arms.
+      {{6.35, 4.6}, true}, {{8.15, 4.6}, true}, {{7.25, 2.5 + in}, true}, {{7.25, 3.2 - in}, true},
+      {{6.7 - in, 4.6}, true}, {{7.8 + in, 4.6}, true},
+      {{6.7 + in, 4.6}, false}, {{7.8 - in, 4.6}, false}, {{7.25, 4.2}, false}, {{7.25, 3.2 + in}, false},
+      {{6.0 - in, 3.5}, false}, {{8.5 + in, 3.5}, false}, {{7.25, 2.5 - in}, false}, {{7.25, 5.0 + in}, false},
+  };
+  for (const Probe& probe : probes) {
+    SCOPED_TRACE(testing::Message() << "probe (" << probe.at_m.x() << ", " << probe.at_m.y() << ") m, "
+                                    << (probe.inside ? "inside" : "outside"));
+    const P2 p = L.to_px(probe.at_m);
+    ASSERT_FALSE(in_legend(L, p));
+    // Inside: the opaque fill, drawn over the grid, exact up to rounding (as
+    // for the circle above). Outside: paper or a grid line (0xE4 grey), both
+    // far from the obstacle grey (0x8C).
+    if (probe.inside)
+      EXPECT_LE(channel_distance(pixel(image, p), obstacle), 1);
+    else
+      EXPECT_GT(channel_distance(pixel(image, p), obstacle), 40);
+  }
+}
+
+// A robot standing still at (2, 1.6) m, heading +T, drawn from the summary's
+// scene.robot: with the wheelbase doubled (0.4 -> 0.8 m, c unchanged) its
+// footprint reaches 0.4 m ahead of the CM; the default one reaches b - c =
+// 0.133 m.
+TEST(TopViewRobot, LongerWheelbaseDrawsALongerFootprint) {
+  TempDir tmp;
+  SyntheticScene scene;
+  scene.start_x_m = 1, scene.start_y_m = 1, scene.goal_x_m = 3, scene.goal_y_m = 1;
+  const auto still = [](double) { return SyntheticPose{2.0, 1.6, 0.0, 0.0, 0.0}; };
+  write_synthetic_run(tmp.path() / "default", scene, "thesis", 2.0, 0.01, still);
+  scene.robot = {{"wheelbase_m", 0.8}};
+  write_synthetic_run(tmp.path() / "long", scene, "thesis", 2.0, 0.01, still);
+  RenderOptions options;
+  options.width = 640, options.height = 420;
+  Renderer short_renderer(load_runs(tmp.path() / "default"), options);
+  Renderer long_renderer(load_runs(tmp.path() / "long"), options);
+  const Image& short_image = short_renderer.frame(2.0);
+  const Image& long_image = long_renderer.frame(2.0);
+  const TopLayout& L = *long_renderer.top_layout();
+  // Same scene extent (the path is one point), so the same layout.
+  ASSERT_EQ(L.px_per_m, short_renderer.top_layout()->px_per_m);
+  ASSERT_EQ(L.world_x0, short_renderer.top_layout()->world_x0);
+  // Off the centre line (the front wheel bar), inside the half track 0.15 m.
+  const Vec2 body(1.95, 1.70), ahead(2.33, 1.70);
+  for (const Vec2& w : {body, ahead}) {
+    ASSERT_TRUE(off_grid(L, w, 3.0f));
+    ASSERT_FALSE(in_legend(L, L.to_px(w)));
+  }
+  const Rgb paper = to_rgb(style::kPaper);
+  // Both robots cover the body point with the same translucent fill...
+  const Rgb fill = pixel(short_image, L.to_px(body));
+  EXPECT_GT(channel_distance(fill, paper), 10);
+  EXPECT_LE(channel_distance(pixel(long_image, L.to_px(body)), fill), 1);
+  // ... and only the longer one reaches 0.33 m ahead of the CM.
+  EXPECT_LE(channel_distance(pixel(long_image, L.to_px(ahead)), fill), 1);
+  EXPECT_EQ(pixel(short_image, L.to_px(ahead)), paper);
+}
+
+TEST(RunData, SceneRobotAndOutlinesAreRead) {
+  TempDir tmp;
+  SyntheticScene scene = straight_scene();
+  scene.outlines = {{"polygon", {{{6.0, 2.5}}, {{6.0, 5.0}}, {{8.5, 5.0}}}, 1.0}};  // clockwise
+  scene.robot = {{"wheelbase_m", 0.8}, {"track_width_m", 0.5}};
+  write_synthetic_run(tmp.path() / "run", scene, "thesis", 1.0, 0.01, straight_line(1.0, 2.0, 1.0, 1.0));
+  const RunTrack run = load_run(tmp.path() / "run");
+  ASSERT_EQ(run.scene.obstacles.size(), 2u);
+  EXPECT_TRUE(run.scene.obstacles[0].is_circle());
+  const ObstacleShape& tri = run.scene.obstacles[1];
+  ASSERT_EQ(tri.outline_m.size(), 3u);
+  EXPECT_EQ(tri.height_m, 1.0);
+  // Stored counter-clockwise: positive shoelace area, 0.5 * 2.5 * 2.5 m^2.
+  double twice_area = 0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const Vec2 a = tri.outline_m[i], b = tri.outline_m[(i + 1) % 3];
+    twice_area += a.x() * b.y() - b.x() * a.y();
+  }
+  EXPECT_DOUBLE_EQ(0.5 * twice_area, 3.125);
+  EXPECT_EQ(run.scene.robot.wheelbase_m, 0.8);
+  EXPECT_EQ(run.scene.robot.track_width_m, 0.5);
+  EXPECT_EQ(run.scene.robot.front_wheel_radius_m, TricycleParams{}.front_wheel_radius_m);
+}
+
 // Robot pixels: the plant's colour (thesis blue, lit), unlike ground, sky and grid.
 bool is_robot_blue(Rgb c) { return c.b > 1.6 * c.r + 30 && c.b > c.g + 20; }
 

@@ -17,7 +17,7 @@ add_library(trike_render
 )
 trike_package_library(trike_render render)
 target_link_libraries(trike_render
-  PUBLIC Eigen3::Eigen
+  PUBLIC Eigen3::Eigen trike_geometry
   PRIVATE trike_output_files PkgConfig::OSMESA PkgConfig::STB PNG::PNG nlohmann_json::nlohmann_json Threads::Threads
           $<BUILD_INTERFACE:trike_warnings>)
 if(EGL_FOUND)

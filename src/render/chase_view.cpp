@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "geometry/planar_shapes.hpp"
 #include "model/tricycle_params.hpp"
 #include "render/style.hpp"
 
@@ -18,7 +19,6 @@ using Eigen::Vector3f;
 using Eigen::Vector4f;
 constexpr float kPi = std::numbers::pi_v<float>;
 
-const TricycleParams kRobot{};
 // Drawn sizes of parts the parameters do not fix, metres.
 constexpr double kRearWheelWidth_m = 0.035, kFrontWheelWidth_m = 0.03;
 constexpr double kFrameHeight_m = 0.16;  // top of the frame above the ground
@@ -156,6 +156,23 @@ void add_cylinder_z(Mesh& m, const Vector3f& base, float radius, float height, c
   }
 }
 
+// An upright prism over a counter-clockwise outline, from the ground to
+// `height`: one outward-facing quad per edge and a top cap filled piece by
+// piece (a fan covers only a convex outline).
+void add_prism_z(Mesh& m, const std::vector<Vec2>& outline_m, float height, const Color& side, const Color& top) {
+  const Vector3f h(0, 0, height);
+  auto at = [](const Vec2& p) { return Vector3f(static_cast<float>(p.x()), static_cast<float>(p.y()), 0); };
+  for (std::size_t i = 0; i < outline_m.size(); ++i) {
+    const Vector3f a = at(outline_m[i]), b = at(outline_m[(i + 1) % outline_m.size()]);
+    const Vector3f out = Vector3f(b.y() - a.y(), a.x() - b.x(), 0).normalized();  // right of a -> b: outside
+    m.quad(a, b, b + h, a + h, out, side);
+  }
+  for (const geometry::Polygon& piece : geometry::convex_decomposition(geometry::Polygon{outline_m}))
+    for (std::size_t i = 1; i + 1 < piece.vertices_m.size(); ++i)
+      m.tri(at(piece.vertices_m[0]) + h, at(piece.vertices_m[i]) + h, at(piece.vertices_m[i + 1]) + h,
+            Vector3f(0, 0, 1), top);
+}
+
 // Flat ribbon on the ground along a polyline (z fixed).
 void add_ribbon(Mesh& m, const std::vector<Vector3f>& pts, float width, const Color& c) {
   const Vector3f up(0, 0, 1);
@@ -262,9 +279,13 @@ void ChaseView::build_meshes() {
   for (const auto& r : runs_)
     for (const auto& p : r.position_m)
       lo = lo.cwiseMin(Vector3d(p.x(), p.y(), 0)), hi = hi.cwiseMax(Vector3d(p.x(), p.y(), 0));
-  for (const auto& o : scene.obstacles)
-    lo = lo.cwiseMin(Vector3d(o.center_m.x(), o.center_m.y(), 0)),
-    hi = hi.cwiseMax(Vector3d(o.center_m.x(), o.center_m.y(), 0));
+  auto grow = [&](const Vec2& p) {
+    lo = lo.cwiseMin(Vector3d(p.x(), p.y(), 0)), hi = hi.cwiseMax(Vector3d(p.x(), p.y(), 0));
+  };
+  for (const auto& o : scene.obstacles) {
+    grow(o.center_m);
+    for (const Vec2& v : o.outline_m) grow(v);
+  }
   const double margin = 40.0;  // beyond the fog
   const float x0 = static_cast<float>(std::floor(lo.x() - margin)), x1 = static_cast<float>(std::ceil(hi.x() + margin));
   const float y0 = static_cast<float>(std::floor(lo.y() - margin)), y1 = static_cast<float>(std::ceil(hi.y() + margin));
@@ -272,7 +293,8 @@ void ChaseView::build_meshes() {
   g.quad({x0, y0, 0}, {x1, y0, 0}, {x1, y1, 0}, {x0, y1, 0}, up, rgb_hex(0xF3F2EC));
   ground_opaque_ = g.v.size();
   for (const auto& o : scene.obstacles) {
-    if (scene.influence_radius_m <= 0) continue;
+    // Influence discs of circles only (as in the top view).
+    if (scene.influence_radius_m <= 0 || !o.is_circle()) continue;
     const float r = static_cast<float>(o.radius_m + scene.influence_radius_m);
     const Vector3f c(static_cast<float>(o.center_m.x()), static_cast<float>(o.center_m.y()), 0);
     const int n = 64;
@@ -292,10 +314,15 @@ void ChaseView::build_meshes() {
   add_wheel(m);
   wheel_.count = m.v.size() - wheel_.first;
   obstacles_.first = m.v.size();
-  for (const auto& o : scene.obstacles)
+  for (const auto& o : scene.obstacles) {
+    if (!o.is_circle()) {
+      add_prism_z(m, o.outline_m, static_cast<float>(o.height_m), style::kObstacle, style::kObstacle.lighter(0.25f));
+      continue;
+    }
     add_cylinder_z(m, Vector3f(static_cast<float>(o.center_m.x()), static_cast<float>(o.center_m.y()), 0),
                    static_cast<float>(o.radius_m), static_cast<float>(o.height_m), style::kObstacle,
                    style::kObstacle.lighter(0.25f));
+  }
   obstacles_.count = m.v.size() - obstacles_.first;
   objects_->upload(m.v, false);
 
@@ -352,8 +379,9 @@ void ChaseView::draw_part(const Part& part, const Matrix4f& model, const Vector4
 
 void ChaseView::draw_robot(const RunTrack& run, double time_s, const Vector4f& body_tint) {
   const auto pose = run.pose_at(time_s);
-  const double c = kRobot.rear_axle_to_cm_m, front = kRobot.cm_to_front_m(), half = kRobot.half_track_m();
-  const double r1 = kRobot.front_wheel_radius_m, r2 = kRobot.rear_wheel_radius_m;
+  const TricycleParams& robot = run.scene.robot;
+  const double c = robot.rear_axle_to_cm_m, front = robot.cm_to_front_m(), half = robot.half_track_m();
+  const double r1 = robot.front_wheel_radius_m, r2 = robot.rear_wheel_radius_m;
   const Vector3f Z(0, 0, 1), Y(0, 1, 0);
   const Matrix4f base = translate(pose.position_m.x(), pose.position_m.y(), 0) * rotate(Z, pose.heading_rad);
   const Vector4f metal(0.62f, 0.63f, 0.66f, 1), white(1, 1, 1, 1);
@@ -403,6 +431,11 @@ void ChaseView::draw_rays(const RunTrack& run, double time_s) {
     const Vec2 d(std::cos(a), std::sin(a));
     double hit = range;
     for (const auto& ob : scene.obstacles) {
+      if (!ob.is_circle()) {
+        const auto t = geometry::ray_hit_m(geometry::Polygon{ob.outline_m}, pose.position_m, d, range);
+        if (t && *t > 0 && *t < hit) hit = *t;
+        continue;
+      }
       const Vec2 f = pose.position_m - ob.center_m;
       const double b = f.dot(d), cc = f.squaredNorm() - ob.radius_m * ob.radius_m;
       const double disc = b * b - cc;

@@ -1,8 +1,9 @@
 #pragma once
-// A perspective view that follows the robot: ground grid, obstacle
-// cylinders, each plant's tricycle (frame, steering fork, three spinning
-// wheels) posed from the recorded state, the range-sensor ray fan with the
-// hits highlighted, and the trail behind.
+// A perspective view that follows the robot: ground grid, obstacles (circles
+// as cylinders, other shapes as prisms over their outline, each to its
+// height), each plant's tricycle of the run's [robot] (frame, steering fork,
+// three spinning wheels) posed from the recorded state, the range-sensor ray
+// fan with the hits highlighted, and the trail behind.
 
 #include <Eigen/Core>
 #include <memory>

@@ -9,6 +9,7 @@
 #include <limits>
 #include <sstream>
 
+#include "geometry/planar_shapes.hpp"
 #include "model/angle.hpp"
 #include "scene/bounded_input.hpp"
 #include "scene/input_error.hpp"
@@ -190,17 +191,43 @@ void read_summary(const fs::path& file, RunTrack& track) {
       for (std::size_t i = 0; i < obstacles.size(); ++i) {
         const nlohmann::json& o = obstacles[i];
         const std::string key = "scene.obstacles[" + std::to_string(i) + "]";
-        // Boxes, polygons and walls (written by their outline) are not drawn
-        // yet: the views draw the circles.
-        if (o.is_object() && o.contains("outline_m")) continue;
-        if (!o.is_object() || !o.contains("center_m") || !o.contains("radius_m"))
-          throw InputError(f + ": key " + key + ": expected an object with center_m and radius_m");
+        if (!o.is_object()) throw InputError(f + ": key " + key + ": expected an object");
         ObstacleShape ob;
-        ob.center_m = read_vec2(o["center_m"], f, key + ".center_m");
-        ob.radius_m = read_number(o, "radius_m", 0.0, 0.0, kMaxCoordinate_m, true, f, key + ".radius_m");
+        if (o.contains("outline_m")) {
+          // Boxes, polygons and walls, by their outline.
+          const nlohmann::json& outline = o["outline_m"];
+          if (!outline.is_array() || outline.size() < 3 || outline.size() > kMaxPolygonVertices)
+            throw InputError(f + ": key " + key + ".outline_m: expected 3 to " + std::to_string(kMaxPolygonVertices) +
+                             " vertices [x, y]");
+          for (std::size_t v = 0; v < outline.size(); ++v)
+            ob.outline_m.push_back(read_vec2(outline[v], f, key + ".outline_m[" + std::to_string(v) + "]"));
+          if (const auto defect = geometry::polygon_defect(ob.outline_m))
+            throw InputError(f + ": key " + key + ".outline_m: not a simple polygon: " + *defect);
+          // Stored counter-clockwise whatever the file says: the views rely on it.
+          ob.outline_m = geometry::make_polygon(ob.outline_m).vertices_m;
+          Vec2 lo = ob.outline_m.front(), hi = lo;
+          for (const Vec2& v : ob.outline_m) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+          ob.center_m = 0.5 * (lo + hi);
+          ob.radius_m = 0.5 * (hi - lo).norm();
+        } else {
+          if (!o.contains("center_m") || !o.contains("radius_m"))
+            throw InputError(f + ": key " + key + ": expected an object with center_m and radius_m, or outline_m");
+          ob.center_m = read_vec2(o["center_m"], f, key + ".center_m");
+          ob.radius_m = read_number(o, "radius_m", 0.0, 0.0, kMaxCoordinate_m, true, f, key + ".radius_m");
+        }
         ob.height_m = read_number(o, "height_m", 0.5, 0.0, kMaxCoordinate_m, true, f, key + ".height_m");
         g.obstacles.push_back(ob);
       }
+    }
+    if (s.contains("robot")) {
+      const nlohmann::json& robot = s["robot"];
+      if (!robot.is_object()) throw InputError(f + ": key scene.robot: expected an object");
+      for (const std::string& name : tricycle_param_names())
+        if (robot.contains(name))
+          *tricycle_param_field(g.robot, name) =
+              read_number(robot, name.c_str(), 0.0, -1.0, kMaxCoordinate_m, false, f, "scene.robot." + name);
+      if (const auto problems = g.robot.validate(); !problems.empty())
+        throw InputError(f + ": key scene.robot: " + problems.front());
     }
     if (j.contains("settings") && j["settings"].is_object()) {
       // The sensor settings may sit at the top of settings or under "sensor".

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "model/planar_state.hpp"
+#include "model/tricycle_params.hpp"
 
 namespace trike::render {
 
@@ -46,10 +47,15 @@ class TrajectoryTable {
   std::size_t rows_ = 0;
 };
 
+// A circle (center_m, radius_m), or any other shape by its outline as
+// summary.json carries it (counter-clockwise; then center_m and radius_m are
+// its bounding circle, used only for the layout).
 struct ObstacleShape {
   Vec2 center_m = Vec2::Zero();
   double radius_m = 0.0;
   double height_m = 0.5;
+  std::vector<Vec2> outline_m;  // empty for a circle
+  bool is_circle() const { return outline_m.empty(); }
 };
 
 struct SceneGeometry {
@@ -60,6 +66,9 @@ struct SceneGeometry {
   double goal_tolerance_m = 0.1;
   double influence_radius_m = 0.0;
   std::vector<ObstacleShape> obstacles;
+  // The scene's [robot] (summary.json scene.robot); the defaults when a
+  // summary predates it.
+  TricycleParams robot;
 };
 
 // One plant's recorded run, reduced to what the views draw.

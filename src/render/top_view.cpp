@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "geometry/planar_shapes.hpp"
 #include "model/tricycle_params.hpp"
 #include "render/style.hpp"
 
@@ -41,8 +42,6 @@ bool any_sensed(const std::vector<RunTrack>& runs) {
   return false;
 }
 
-const TricycleParams kRobot{};
-
 }  // namespace
 
 TopLayout compute_top_layout(const std::vector<RunTrack>& runs, int width, int height, const FontAtlas& font) {
@@ -60,7 +59,11 @@ TopLayout compute_top_layout(const std::vector<RunTrack>& runs, int width, int h
   const SceneGeometry& scene = runs.front().scene;
   grow(scene.start_position_m, 0.5);
   grow(scene.goal_position_m, 0.5);
-  for (const auto& o : scene.obstacles) grow(o.center_m, o.radius_m + std::min(scene.influence_radius_m, 0.5));
+  for (const auto& o : scene.obstacles) {
+    const double margin = std::min(scene.influence_radius_m, 0.5);
+    if (o.is_circle()) grow(o.center_m, o.radius_m + margin);
+    for (const Vec2& v : o.outline_m) grow(v, margin);
+  }
   for (const auto& r : runs)
     for (const auto& p : r.position_m) grow(p, 0.45);
   const double pad = 0.04 * std::max(x1 - x0, y1 - y0);
@@ -166,8 +169,10 @@ void TopView::build_static() {
     const float y = L.to_px({0, v}).y;
     c.line({L.plot_x0, y}, {L.plot_x1, y}, grid_w, kGrid);
   }
+  // Influence zones of circles only: a polygon's zone (its outline grown by
+  // r_b) is not drawn yet.
   for (const auto& o : scene.obstacles) {
-    if (scene.influence_radius_m <= 0) continue;
+    if (scene.influence_radius_m <= 0 || !o.is_circle()) continue;
     const float r = static_cast<float>((o.radius_m + scene.influence_radius_m) * L.px_per_m);
     const P2 p = L.to_px(o.center_m);
     c.disc(p, r, kInfluence);
@@ -178,6 +183,19 @@ void TopView::build_static() {
     c.dashed(ring, 1.0f * s, 5.0f * s, 4.0f * s, kInfluenceEdge);
   }
   for (const auto& o : scene.obstacles) {
+    if (!o.is_circle()) {
+      // Filled piece by piece (a triangle fan covers only a convex outline),
+      // then edged along the true outline.
+      const auto to_px = [&](const std::vector<Vec2>& world) {
+        std::vector<P2> px;
+        for (const Vec2& v : world) px.push_back(L.to_px(v));
+        return px;
+      };
+      for (const geometry::Polygon& piece : geometry::convex_decomposition(geometry::Polygon{o.outline_m}))
+        c.convex(to_px(piece.vertices_m), kObstacle);
+      c.polyline(to_px(o.outline_m), 1.2f * s, kObstacleEdge, true);
+      continue;
+    }
     const float r = static_cast<float>(o.radius_m * L.px_per_m);
     const P2 p = L.to_px(o.center_m);
     c.disc(p, r, kObstacle);
@@ -299,17 +317,18 @@ void TopView::build_timelines() {
   painter_.upload(timeline_, c, false);
 }
 
-void TopView::footprint(Canvas2D& c, const Vec2& pos, double heading, double steer, Color color, bool current) const {
+void TopView::footprint(Canvas2D& c, const TricycleParams& robot, const Vec2& pos, double heading, double steer,
+                        Color color, bool current) const {
   const TopLayout& L = layout_;
   const float s = font_.pixel_size(kTick) / 15.0f;
-  const double rear = -kRobot.rear_axle_to_cm_m, front = kRobot.cm_to_front_m(), half = kRobot.half_track_m();
+  const double rear = -robot.rear_axle_to_cm_m, front = robot.cm_to_front_m(), half = robot.half_track_m();
   const Eigen::Matrix2d R = body_to_world(heading);
   auto at = [&](double bx, double by) { return L.to_px(pos + R * Vec2(bx, by)); };
   const std::vector<P2> body{at(rear, -half), at(front, -half), at(front, half), at(rear, half)};
   c.convex(body, color.with_alpha(current ? 0.35f : 0.10f));
   c.polyline(body, (current ? 1.8f : 1.0f) * s, color.with_alpha(current ? 1.0f : 0.75f), true);
   // Front wheel as a short bar along its rolling direction (heading + delta).
-  const Eigen::Vector2d dir = body_to_world(heading + steer) * Vec2(kRobot.front_wheel_radius_m, 0);
+  const Eigen::Vector2d dir = body_to_world(heading + steer) * Vec2(robot.front_wheel_radius_m, 0);
   const Vec2 hub = pos + R * Vec2(front, 0);
   c.line(L.to_px(hub - dir), L.to_px(hub + dir), (current ? 3.0f : 2.0f) * s, color.with_alpha(current ? 1.0f : 0.75f));
 }
@@ -337,7 +356,7 @@ void TopView::advance_history(double time_s) {
       const double t = static_cast<double>(n) * footprint_interval_s_;
       if (t >= until - 0.25 * footprint_interval_s_) break;
       const auto p = r.pose_at(t);
-      footprint(canvas_, p.position_m, p.heading_rad, p.steer_rad, col, false);
+      footprint(canvas_, r.scene.robot, p.position_m, p.heading_rad, p.steer_rad, col, false);
       history_footprints_[k] = n + 1;
     }
   }
@@ -369,8 +388,8 @@ void TopView::draw(double time_s, const RenderTarget& target) {
   canvas_.clear();
   for (std::size_t k = 0; k < runs_.size(); ++k) {
     const auto p = runs_[k].pose_at(time_s);
-    footprint(canvas_, p.position_m, p.heading_rad, p.steer_rad, plant_color(runs_[k].plant, static_cast<int>(k)),
-              true);
+    footprint(canvas_, runs_[k].scene.robot, p.position_m, p.heading_rad, p.steer_rad,
+              plant_color(runs_[k].plant, static_cast<int>(k)), true);
   }
   char stamp[48];
   std::snprintf(stamp, sizeof stamp, "t = %.2f s", time_s);

@@ -70,8 +70,8 @@ class TopView {
 
   void build_static();
   void build_timelines();
-  void footprint(Canvas2D& c, const Vec2& position_m, double heading_rad, double steer_rad, Color color,
-                 bool current) const;
+  void footprint(Canvas2D& c, const TricycleParams& robot, const Vec2& position_m, double heading_rad,
+                 double steer_rad, Color color, bool current) const;
 };
 
 }  // namespace trike::render
