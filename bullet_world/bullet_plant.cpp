@@ -143,12 +143,14 @@ void BulletPlant::physics_step(const Actuation& actuation, double steer_target_r
     // The error is taken the short way round: delta_r and delta + 2 pi are
     // the same wheel direction (Block A's atan2 jumps at +-pi).
     const double delta = mb.getJointPos(tricycle_link::fork);
-    const double tau_s = servo_.torque_Nm(delta + wrap_pi(actuation.steer_cmd_rad - delta), delta,
-                                          mb.getJointVel(tricycle_link::fork), params_.J_w1());
+    const double tau_s = limiter_.steer_torque_Nm(servo_.torque_Nm(delta + wrap_pi(actuation.steer_cmd_rad - delta),
+                                                                   delta, mb.getJointVel(tricycle_link::fork),
+                                                                   params_.J_w1()));
     mb.addJointTorque(tricycle_link::fork, tau_s);
   }
   world_->step();
   time_s_ += settings_.physics_step_s;
+  if (steering_motor_) limiter_.record_steer_torque(steering_motor_->getAppliedImpulse(0) / settings_.physics_step_s);
 
   const Eigen::Matrix3d R = tricycle_->frame_rotation();
   const double raw_heading = std::atan2(R(1, 0), R(0, 0));
@@ -185,10 +187,12 @@ StepReport BulletPlant::advance(const ControlOutput& control, double dt_s) {
                                              Eigen::Vector3d::Zero()};
   // The ramp runs the short way round to the command (Block A's atan2 jumps
   // by 2 pi when the command crosses +-pi; the wheel direction does not).
+  const Actuation applied =
+      limiter_.begin_period(control.actuation, tricycle_->joint_angle_rad(tricycle_link::fork), dt_s);
   const double ramp_from_rad = previous_steer_cmd_rad_;
-  const double ramp_to_rad = ramp_from_rad + wrap_pi(control.actuation.steer_cmd_rad - ramp_from_rad);
+  const double ramp_to_rad = ramp_from_rad + wrap_pi(applied.steer_cmd_rad - ramp_from_rad);
   for (int k = 0; k < steps; ++k) {
-    physics_step(control.actuation, ramp_from_rad + (ramp_to_rad - ramp_from_rad) * (k + 1) / steps);
+    physics_step(applied, ramp_from_rad + (ramp_to_rad - ramp_from_rad) * (k + 1) / steps);
     const auto contacts = tricycle_->ground_contacts();
     for (size_t w = 0; w < 3; ++w) force_sum_N[w] += contacts[w].force_N;
   }
@@ -196,7 +200,8 @@ StepReport BulletPlant::advance(const ControlOutput& control, double dt_s) {
   previous_steer_cmd_rad_ = ramp_to_rad;
 
   StepReport report;
-  report.applied_drive_torque_Nm = control.actuation.drive_torque_Nm;
+  report.applied_drive_torque_Nm = applied.drive_torque_Nm;
+  report.actuators = limiter_.period();
   const PlanarState s = state();
   const Eigen::Matrix2d to_body = body_to_world(s.heading_rad).transpose();
   const Eigen::Matrix2d to_front_wheel = body_to_world(s.heading_rad + s.steer_rad).transpose();

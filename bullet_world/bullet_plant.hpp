@@ -22,6 +22,12 @@
 //              notes); the constructor demands p h <= 1 and throws InputError
 //              otherwise.
 //
+// Actuator limits (model/actuator_limits.hpp): tau_1 is clamped and the
+// steering command rate-limited once per control period; the realistic
+// servo's torque is clamped at every physics step. The actuators' record
+// carries tau_s of the last physics step: the servo's, or the ideal motor's
+// (its constraint impulse over the step).
+//
 // state(): the frame CM (the analytic plants' origin) position and velocity
 // in the plane, heading (continuous, unwrapped), yaw rate, steering angle
 // and rate, wheel joint rates.
@@ -52,6 +58,7 @@
 #include "bullet_world/bullet_world.hpp"
 #include "bullet_world/tricycle_multibody.hpp"
 #include "controller/steering_servo.hpp"
+#include "model/actuator_limits.hpp"
 #include "runner/plant.hpp"
 #include "scene/scene.hpp"
 
@@ -69,6 +76,7 @@ class BulletPlant : public Plant {
   std::string name() const override { return "bullet"; }
   PlanarState state() const override;
   StepReport advance(const ControlOutput& control, double dt_s) override;
+  void set_actuator_limits(const ActuatorLimits& limits) { limiter_ = ActuatorLimiter(limits); }
 
   // Every setting the plant runs with, for summary.json "settings".
   nlohmann::json settings_json() const;
@@ -92,6 +100,7 @@ class BulletPlant : public Plant {
   TricycleParams params_;
   SteeringServoParams servo_;
   BulletSettings settings_;
+  ActuatorLimiter limiter_;
   std::unique_ptr<BulletWorld> world_;
   std::unique_ptr<TricycleMultiBody> tricycle_;
   std::unique_ptr<btMultiBodyJointMotor> steering_motor_;  // ideal servo only

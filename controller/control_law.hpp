@@ -17,6 +17,8 @@
 //            constraints (Ch. VI) in its simplest form: only omega and delta
 //            are controlled (Ch. IV), so the command is split between them.
 
+#include <limits>
+
 namespace trike {
 
 enum class ControlLaw { Thesis, Curvature };
@@ -27,12 +29,29 @@ enum class BlockBAccel {
   Feasible,  // its projection onto the feasible line at the measured state
 };
 
+// What the controller does when the drive's torque limit
+// (robot.max_drive_torque_Nm) is below Block B's tau_1 (controller.saturation;
+// controller/force_rescaling.hpp).
+enum class ForceSaturation {
+  Clip,            // the plant clips; the controller does not know (default)
+  Rescale,         // shrink the attraction first, the repulsion only if it alone does not fit
+  RescaleUniform,  // shrink the whole command by one factor
+};
+
+inline const char* to_string(ForceSaturation s) {
+  return s == ForceSaturation::Clip ? "clip" : s == ForceSaturation::Rescale ? "rescale" : "rescale_uniform";
+}
+
 struct ControlLawParams {
   ControlLaw law = ControlLaw::Thesis;
   double speed_floor_mps = 0.1;     // v_min: floor of v_x^2 in delta_r; below it the creep acts
   double steer_limit_rad = 1.0;     // delta_max: |delta_r| <= delta_max, in (0, pi/2)
   double creep_accel_mps2 = 0.05;   // least u-dot below v_min while the command is not negligible
   BlockBAccel block_b_accel = BlockBAccel::Command;  // thesis law only
+  ForceSaturation saturation = ForceSaturation::Clip;
+  // The drive limit the rescaling fits tau_1 to (the scene's
+  // robot.max_drive_torque_Nm; the plant applies the same limit), N m.
+  double max_drive_torque_Nm = std::numeric_limits<double>::infinity();
 };
 
 // A command below this is "negligible" for the creep (the goal tolerance of

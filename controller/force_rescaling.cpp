@@ -12,6 +12,29 @@ double largest_fitting_scale(double tau0, double tau1, double limit) {
   return std::clamp((bound - tau0) / (tau1 - tau0), 0.0, 1.0);
 }
 
+CommandScale scale_command_for_drive_limit(const std::function<double(const Vec2&)>& tau, const Vec2& attraction,
+                                           const Vec2& repulsion, double limit, RescalePriority priority) {
+  CommandScale k;
+  const double tau_full = tau(attraction + repulsion);
+  if (std::abs(tau_full) <= limit) return k;
+  if (priority == RescalePriority::RepulsionFirst) {
+    const double tau_repulsion = tau(repulsion);
+    if (std::abs(tau_repulsion) <= limit) {
+      k.attraction = largest_fitting_scale(tau_repulsion, tau_full, limit);
+      return k;
+    }
+    k.attraction = 0.0;
+    const double tau_zero = tau(Vec2::Zero());
+    if (std::abs(tau_zero) > limit) return {0.0, 0.0, false};
+    k.repulsion = largest_fitting_scale(tau_zero, tau_repulsion, limit);
+    return k;
+  }
+  const double tau_zero = tau(Vec2::Zero());
+  if (std::abs(tau_zero) > limit) return {0.0, 0.0, false};
+  k.attraction = k.repulsion = largest_fitting_scale(tau_zero, tau_full, limit);
+  return k;
+}
+
 std::optional<RescaledCommand> rescale_for_drive_limit(const TricycleParams& robot,
                                                        const ThesisInverseDynamicsInput& state,
                                                        const Vec2& attraction, const Vec2& repulsion,

@@ -11,6 +11,7 @@
 // tau_1(s) = tau_1(0) + s (tau_1(1) - tau_1(0)), and the largest s in [0, 1]
 // with |tau_1(s)| <= tau_max is a closed form of two Block B solves.
 
+#include <functional>
 #include <optional>
 
 #include "model/thesis_dynamics.hpp"
@@ -44,6 +45,20 @@ std::optional<RescaledCommand> rescale_for_drive_limit(const TricycleParams& rob
                                                        const Vec2& repulsion_body_mps2, double max_drive_torque_Nm,
                                                        RescalePriority priority,
                                                        const ExternalForce& external = {});
+
+// The same priorities for any command-to-torque map that is affine in the
+// command at a fixed state (the controller's: Block B of the command itself,
+// of its feasible projection, or of the curvature law's feasible
+// acceleration, all affine in the command; the curvature law's creep floor is
+// the one exception, and the plant's clip then takes the rest).
+struct CommandScale {
+  double attraction = 1.0;  // factor on the attraction, in [0, 1]
+  double repulsion = 1.0;   // factor on the repulsion, in [0, 1]
+  bool fits = true;         // false: even the zero command exceeds the limit (both factors 0)
+};
+CommandScale scale_command_for_drive_limit(const std::function<double(const Vec2&)>& drive_torque_of_command_Nm,
+                                           const Vec2& attraction, const Vec2& repulsion,
+                                           double max_drive_torque_Nm, RescalePriority priority);
 
 // The largest s in [0, 1] with |tau0 + s (tau1 - tau0)| <= limit, given
 // |tau0| <= limit: the closed form above, exposed for its test.

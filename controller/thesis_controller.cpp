@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
+#include "controller/force_rescaling.hpp"
 #include "model/feasible_accel.hpp"
 #include "model/numerical_fault.hpp"
 
@@ -59,29 +61,68 @@ ControlOutput ThesisController::update(const PlanarState& measured, const std::v
       impedance_acceleration(params_.attraction, virtual_mass_kg, params_.goal_m, measured.position_m, v);
   out.repulsion_accel_world_mps2 =
       total_repulsive_force(params_.repulsion, measured.position_m, v, obstacle_points) / virtual_mass_kg;
-  out.accel_cmd_world_mps2 = out.attraction_accel_world_mps2 + out.repulsion_accel_world_mps2;
-  out.accel_cmd_body_mps2 = R.transpose() * out.accel_cmd_world_mps2;
 
   if (const SensedPoint* nearest = nearest_point(obstacle_points)) {
     out.has_obstacle = true;
     out.nearest_obstacle = *nearest;
   }
 
-  // The split of the command at the measured state (model/feasible_accel.hpp).
   const FeasibleAccelLine line = feasible_accel_line(robot_, measured);
-  const AccelSplit split = split_accel(line, out.accel_cmd_body_mps2);
   out.rolling_speed_mps = rolling_speed_from_velocity(robot_, measured.steer_rad, measured.body_velocity_mps());
+  // Block A: the thesis law's of v_A, the curvature law's of the measured velocity.
+  const Vec2 v_body = measured.body_velocity_mps();
+  out.block_a = inverse_kinematics(robot_, curvature ? v_body : Vec2(R.transpose() * v));
+  // What each law hands Block B for a body-frame command (affine in it, but
+  // for the curvature law's creep floor).
+  auto block_b_accel_of = [&](const Vec2& accel_cmd_body) -> Vec2 {
+    const AccelSplit sp = split_accel(line, accel_cmd_body);
+    if (!curvature) return params_.law.block_b_accel == BlockBAccel::Command ? accel_cmd_body : sp.feasible_body_mps2;
+    // Drive: match the command along the feasible line (u-dot* of the split),
+    // forward only: below v_min a non-negligible command gets at least the creep.
+    double rolling_accel = sp.rolling_accel_mps2;
+    if (out.rolling_speed_mps < params_.law.speed_floor_mps && accel_cmd_body.norm() > kNegligibleAccel_mps2)
+      rolling_accel = std::max(rolling_accel, params_.law.creep_accel_mps2);
+    return line.offset_mps2 + rolling_accel * line.direction;
+  };
+  auto block_b_of = [&](const Vec2& accel_cmd_body) {
+    return thesis_inverse_dynamics(robot_, {block_b_accel_of(accel_cmd_body), out.block_a.omega2_radps,
+                                            out.block_a.yaw_rate_radps, measured.steer_rad});
+  };
+
+  // Cartesian force rescaling (controller.saturation; force_rescaling.hpp):
+  // shrink the command so that Block B's tau_1 fits the drive's limit,
+  // keeping its direction (per part: attraction first, then the repulsion).
+  if (params_.law.saturation != ForceSaturation::Clip &&
+      params_.law.max_drive_torque_Nm < std::numeric_limits<double>::infinity()) {
+    auto tau = [&](const Vec2& accel_cmd_body) {
+      const ThesisInverseDynamicsOutput b = block_b_of(accel_cmd_body);
+      require_solved(b, measured.steer_rad);
+      return b.drive_torque_Nm;
+    };
+    const CommandScale k = scale_command_for_drive_limit(
+        tau, R.transpose() * out.attraction_accel_world_mps2, R.transpose() * out.repulsion_accel_world_mps2,
+        params_.law.max_drive_torque_Nm,
+        params_.law.saturation == ForceSaturation::Rescale ? RescalePriority::RepulsionFirst
+                                                           : RescalePriority::Uniform);
+    out.attraction_scale = k.attraction;
+    out.repulsion_scale = k.repulsion;
+    out.attraction_accel_world_mps2 *= k.attraction;
+    out.repulsion_accel_world_mps2 *= k.repulsion;
+  }
+  out.accel_cmd_world_mps2 = out.attraction_accel_world_mps2 + out.repulsion_accel_world_mps2;
+  out.accel_cmd_body_mps2 = R.transpose() * out.accel_cmd_world_mps2;
+
+  // The split of the command at the measured state (model/feasible_accel.hpp).
+  const AccelSplit split = split_accel(line, out.accel_cmd_body_mps2);
   out.accel_feasible_body_mps2 = split.feasible_body_mps2;
   out.accel_feasible_world_mps2 = R * split.feasible_body_mps2;
 
   if (!curvature) {
     // Block A: steering command from the velocity.
-    out.block_a = inverse_kinematics(robot_, R.transpose() * v);
     out.actuation.steer_cmd_rad = out.block_a.steer_rad;
 
     // Block B: drive torque at the measured steering angle.
-    out.block_b_accel_body_mps2 = params_.law.block_b_accel == BlockBAccel::Command ? out.accel_cmd_body_mps2
-                                                                                     : out.accel_feasible_body_mps2;
+    out.block_b_accel_body_mps2 = block_b_accel_of(out.accel_cmd_body_mps2);
     out.block_b = thesis_inverse_dynamics(
         robot_, {out.block_b_accel_body_mps2, out.block_a.omega2_radps, out.block_a.yaw_rate_radps, measured.steer_rad});
     require_solved(out.block_b, measured.steer_rad);
@@ -97,16 +138,9 @@ ControlOutput ThesisController::update(const PlanarState& measured, const std::v
 
   // Curvature law (control_law.hpp). Block A of the measured velocity gives
   // Block B its omega_2 and theta-dot; the steering command is the curvature's.
-  const Vec2 v_body = measured.body_velocity_mps();
-  out.block_a = inverse_kinematics(robot_, v_body);
   out.actuation.steer_cmd_rad = curvature_steer_command(robot_, params_.law, out.accel_cmd_body_mps2, v_body.x(),
                                                         out.rolling_speed_mps);
-  // Drive: match the command along the feasible line (u-dot* of the split),
-  // forward only: below v_min a non-negligible command gets at least the creep.
-  double rolling_accel = split.rolling_accel_mps2;
-  if (out.rolling_speed_mps < params_.law.speed_floor_mps && out.accel_cmd_body_mps2.norm() > kNegligibleAccel_mps2)
-    rolling_accel = std::max(rolling_accel, params_.law.creep_accel_mps2);
-  out.block_b_accel_body_mps2 = line.offset_mps2 + rolling_accel * line.direction;
+  out.block_b_accel_body_mps2 = block_b_accel_of(out.accel_cmd_body_mps2);
   out.block_b = thesis_inverse_dynamics(
       robot_, {out.block_b_accel_body_mps2, out.block_a.omega2_radps, out.block_a.yaw_rate_radps, measured.steer_rad});
   require_solved(out.block_b, measured.steer_rad);

@@ -73,6 +73,10 @@ struct ControlOutput {
   // Block B fed the feasible part (the thesis law with block_b_accel =
   // command computes it beside its own Block B, for comparison only).
   ThesisInverseDynamicsOutput block_b_feasible;
+  // Cartesian force rescaling (controller.saturation = rescale*): the factors
+  // the attraction and repulsion above were scaled by; 1 under clip.
+  double attraction_scale = 1.0;
+  double repulsion_scale = 1.0;
   bool has_obstacle = false;                     // a sensed point was used
   SensedPoint nearest_obstacle;                  // nearest sensed point (when has_obstacle)
 };

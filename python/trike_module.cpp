@@ -211,6 +211,9 @@ py::object get_key(const PyScene& s, const std::string& key) {
       if (name == "front_wheel_spin_inertia_kgm2") return py::float_(p.I_w1());
       if (name == "rear_wheel_spin_inertia_kgm2") return py::float_(p.I_w2());
       if (name == "front_wheel_steer_inertia_kgm2") return py::float_(p.J_w1());
+      // An actuator without a limit has no key in the resolved scene.
+      if (name == "max_drive_torque_Nm" || name == "max_steer_torque_Nm" || name == "max_steer_rate_radps")
+        return py::float_(ActuatorLimits::kUnlimited);
     }
     throw InputError(scene_label(s.scene) + ": " + key + ": not a key of the scene (keys: scenes/README.md)");
   }

@@ -31,6 +31,7 @@ trike_add_test(bullet_replay_test SOURCES bullet_replay_test.cpp LIBS trike_runn
 trike_add_test(render_test SOURCES render_test.cpp LIBS trike_render nlohmann_json::nlohmann_json)
 trike_add_test(scene_test SOURCES scene_test.cpp LIBS trike_scene trike_recording)
 trike_add_test(runner_test SOURCES runner_test.cpp LIBS trike_runner)
+trike_add_test(actuator_limits_test SOURCES actuator_limits_test.cpp LIBS trike_runner trike_scene trike_recording)
 trike_add_test(cli_test SOURCES cli_test.cpp LIBS trike_runner)
 target_compile_definitions(cli_test PRIVATE TRIKE_EXECUTABLE="$<TARGET_FILE:trike>")
 add_dependencies(cli_test trike)

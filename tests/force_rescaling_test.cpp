@@ -82,6 +82,45 @@ TEST(ForceRescaling, ClosedFormAgreesWithBisection) {
   EXPECT_GT(repulsion_scaled, 50);
 }
 
+// The controller's form, for any affine command-to-torque map, gives the
+// scales of the Block B form (tested against bisection above) when the map is
+// Block B of the command, and fits on the feasible projection's map (Block B
+// of a0 + (e . (a - a0) / |e|^2) e, the thesis law with block_b_accel =
+// feasible) by bisection.
+TEST(ForceRescaling, AnyAffineMapAgreesWithTheBlockBFormAndWithBisection) {
+  const TricycleParams p;
+  test::Sampler rng(43);
+  for (int i = 0; i < 500; ++i) {
+    const ThesisInverseDynamicsInput in = random_state(p, rng);
+    const Vec2 attraction(rng.uniform(-2.0, 2.0), rng.uniform(-2.0, 2.0));
+    const Vec2 repulsion(rng.uniform(-2.0, 2.0), rng.uniform(-2.0, 2.0));
+    const double limit = rng.uniform(0.05, 1.5);
+    for (RescalePriority priority : {RescalePriority::RepulsionFirst, RescalePriority::Uniform}) {
+      const auto block_b_form = rescale_for_drive_limit(p, in, attraction, repulsion, limit, priority);
+      ASSERT_TRUE(block_b_form.has_value());
+      const CommandScale k = scale_command_for_drive_limit([&](const Vec2& a) { return tau_at(p, in, a); }, attraction,
+                                                           repulsion, limit, priority);
+      EXPECT_EQ(k.fits, block_b_form->fits);
+      EXPECT_EQ(k.attraction, block_b_form->attraction_scale);
+      EXPECT_EQ(k.repulsion, block_b_form->repulsion_scale);
+    }
+    // Projected map, uniform priority: the scale is the bisection's on the projected torques.
+    const Vec2 a0(rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5));
+    const Vec2 e(std::cos(in.steer_rad), (p.rear_axle_to_cm_m / p.wheelbase_m) * std::sin(in.steer_rad));
+    auto projected = [&](const Vec2& a) { return tau_at(p, in, a0 + (e.dot(a - a0) / e.squaredNorm()) * e); };
+    const CommandScale k =
+        scale_command_for_drive_limit(projected, attraction, repulsion, limit, RescalePriority::Uniform);
+    if (!k.fits) continue;
+    double lo = 0.0, hi = 1.0;
+    if (std::abs(projected(attraction + repulsion)) <= limit) lo = 1.0;
+    for (int j = 0; j < 200 && hi - lo > 1e-15; ++j) {
+      const double mid = 0.5 * (lo + hi);
+      (std::abs(projected(mid * (attraction + repulsion))) <= limit ? lo : hi) = mid;
+    }
+    EXPECT_NEAR(k.attraction, lo, 1e-11);  // as above: bisection resolution plus round-off
+  }
+}
+
 TEST(ForceRescaling, CommandThatFitsIsUntouched) {
   const TricycleParams p;
   const ThesisInverseDynamicsInput in{Vec2::Zero(), 0.0, 0.0, 0.0};

@@ -473,7 +473,8 @@ TEST(TrajectoryCsv, HeaderIsTheSharedFormatThenSortedExtras) {
       "t_s,x_m,y_m,heading_rad,steer_rad,steer_cmd_rad,v_x_mps,v_y_mps,yaw_rate_radps,"
       "omega1_radps,omega2_radps,omega3_radps,drive_torque_Nm,clearance_m,Fx1_N,Fy1_N,Fx2_N,Fy2_N,Fx3_N,Fy3_N,"
       "Gx1_N,Gy1_N,Gx2_N,Gy2_N,Gx3_N,Gy3_N,accel_cmd_x_mps2,accel_cmd_y_mps2,sensed_x_m,sensed_y_m,sensed_range_m,"
-      "accel_feasible_x_mps2,accel_feasible_y_mps2,rolling_speed_mps";
+      "accel_feasible_x_mps2,accel_feasible_y_mps2,rolling_speed_mps,drive_torque_cmd_Nm,steer_torque_cmd_Nm,"
+      "steer_torque_Nm";
   RunRecord a, b;
   a.extras["zeta_N"] = 1.0;
   b.extras["alpha_m"] = 2.0;

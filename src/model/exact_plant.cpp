@@ -76,7 +76,7 @@ void ExactPlant::advance_realistic(double tau1, double steer_cmd, double dt, int
   const double J = robot_.J_w1(), r1 = robot_.front_wheel_radius_m;
   auto f = [&](double, const Vec<8>& y) {
     const ReferenceState s{y(3), y(4), y(5)};
-    const double tau_s = servo_.torque_Nm(steer_cmd, s.steer_rad, s.steer_rate_radps, J);
+    const double tau_s = limiter_.steer_torque_Nm(servo_.torque_Nm(steer_cmd, s.steer_rad, s.steer_rate_radps, J));
     // cos and sin of delta once for both (the values each would compute);
     // theta-dot = sin(delta) / b u is the twist's yaw rate (the same expression).
     const double co = std::cos(s.steer_rad), si = std::sin(s.steer_rad);
@@ -150,11 +150,13 @@ void ExactPlant::advance_ideal(double tau1, double steer_cmd, double dt, int sub
 }
 
 StepReport ExactPlant::advance(const ControlOutput& control, double dt_s) {
-  const double tau1 = control.actuation.drive_torque_Nm, raw_steer_cmd = control.actuation.steer_cmd_rad;
   if (!(dt_s > 0.0) || !std::isfinite(dt_s)) throw NumericalFault("exact plant: control period must be finite and > 0");
-  if (!std::isfinite(tau1) || !std::isfinite(raw_steer_cmd))
-    throw NumericalFault("exact plant: non-finite actuation (drive torque " + std::to_string(tau1) +
-                         " N m, steering command " + std::to_string(raw_steer_cmd) + " rad)");
+  if (!std::isfinite(control.actuation.drive_torque_Nm) || !std::isfinite(control.actuation.steer_cmd_rad))
+    throw NumericalFault("exact plant: non-finite actuation (drive torque " +
+                         std::to_string(control.actuation.drive_torque_Nm) + " N m, steering command " +
+                         std::to_string(control.actuation.steer_cmd_rad) + " rad)");
+  const Actuation applied = limiter_.begin_period(control.actuation, dyn_.steer_rad, dt_s);
+  const double tau1 = applied.drive_torque_Nm, raw_steer_cmd = applied.steer_cmd_rad;
   // The steering joint turns the short way to the commanded direction: Block
   // A's atan2 jumps by 2 pi where the velocity points straight back, and a
   // servo taking the raw difference would swing the wheel round (ERRATA L10).
@@ -169,7 +171,7 @@ StepReport ExactPlant::advance(const ControlOutput& control, double dt_s) {
     advance_realistic(tau1, steer_cmd, dt_s, substeps);
     time_s_ += dt_s;
     check_finite("after the period");
-    tau_s_end = servo_.torque_Nm(steer_cmd, dyn_.steer_rad, dyn_.steer_rate_radps, robot_.J_w1());
+    tau_s_end = limiter_.steer_torque_Nm(servo_.torque_Nm(steer_cmd, dyn_.steer_rad, dyn_.steer_rate_radps, robot_.J_w1()));
     end = reference_forward_dynamics(robot_, dynamics_, dyn_, tau1, tau_s_end);
   } else {
     advance_ideal(tau1, steer_cmd, dt_s, substeps);
@@ -177,13 +179,14 @@ StepReport ExactPlant::advance(const ControlOutput& control, double dt_s) {
     check_finite("after the period");
     end = reference_forward_dynamics_prescribed_steer(robot_, dynamics_, dyn_, tau1, 0.0);
     tau_s_end = end.steer_torque_Nm;
+    limiter_.record_steer_torque(tau_s_end);
   }
 
   StepReport report;
   report.applied_drive_torque_Nm = tau1;
   report.forces = end.forces;
   report.extras["kinetic_energy_J"] = kinetic_energy_J();
-  report.extras["steer_torque_Nm"] = tau_s_end;
+  report.actuators = limiter_.period();
   report.extras["drive_work_J"] = drive_work_J_;
   report.extras["steer_work_J"] = steer_work_J_;
   return report;

@@ -28,11 +28,18 @@
 // state(): the CM world velocity, yaw rate and wheel rates follow from the
 // generalized speeds through the rolling constraints (reference_twist), so the
 // constraints hold by construction. StepReport: applied tau_1, the reference
-// F, G at the end of the period, extras "kinetic_energy_J",
-// "steer_torque_Nm" (tau_s at the end of the period), "drive_work_J" and
-// "steer_work_J" (cumulative since the start).
+// F, G at the end of the period, the actuators' record (tau_s at the end of
+// the period: the servo's, or the ideal ramp's constraint torque), extras
+// "kinetic_energy_J", "drive_work_J" and "steer_work_J" (cumulative since the
+// start).
+//
+// Actuator limits (model/actuator_limits.hpp): tau_1 is clamped and the
+// steering command rate-limited once per period; the realistic servo's
+// torque is clamped at every RK4 stage, so the work integral is the applied
+// torque's.
 
 #include "controller/steering_servo.hpp"
+#include "model/actuator_limits.hpp"
 #include "model/reference_dynamics.hpp"
 #include "runner/plant.hpp"
 #include "scene/scene.hpp"
@@ -48,6 +55,7 @@ class ExactPlant : public Plant {
   std::string name() const override { return "exact"; }
   PlanarState state() const override;
   StepReport advance(const ControlOutput& control, double dt_s) override;
+  void set_actuator_limits(const ActuatorLimits& limits) { limiter_ = ActuatorLimiter(limits); }
 
   // Start from a moving or steered state instead of rest (tests, replays).
   // With the ideal servo, the steering angle is also the previous command.
@@ -67,6 +75,7 @@ class ExactPlant : public Plant {
   SteeringServoParams servo_;
   ExactPlantOptions options_;
   ReferenceDynamicsOptions dynamics_;
+  ActuatorLimiter limiter_;
   Vec2 position_m_;        // CM, world frame
   double heading_rad_;     // theta
   ReferenceState dyn_;     // delta, u, delta-dot

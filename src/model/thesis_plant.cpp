@@ -59,32 +59,57 @@ ControlOutput ThesisPlant::open_loop_control(const Actuation& actuation, double 
 
 StepReport ThesisPlant::advance(const ControlOutput& closed_loop_control, double dt) {
   // 1. Steering servo, TRAJ.C's update order and integration.
-  const double steer_cmd = closed_loop_control.actuation.steer_cmd_rad;
+  limiter_.begin_period();
+  const double steer_cmd = limiter_.steer_reference_rad(closed_loop_control.actuation.steer_cmd_rad, steer_rad_, dt);
   const double steer_before = steer_rad_;
   if (servo_.mode == SteeringMode::Ideal) {
     steer_rate_radps_ = (steer_cmd - steer_rad_) / dt;  // recorded only; the loop has J_w1 = 0
     steer_rad_ = steer_cmd;
+    limiter_.record_steer_torque(0.0);
   } else {
     const double J = robot_.J_w1();
-    const double steer_accel = servo_.torque_Nm(steer_cmd, steer_rad_, steer_rate_radps_, J) / J;
+    const double steer_accel = limiter_.steer_torque_Nm(servo_.torque_Nm(steer_cmd, steer_rad_, steer_rate_radps_, J)) / J;
     steer_rate_radps_ += steer_accel * dt;
     steer_rad_ += steer_rate_radps_ * dt + 0.5 * steer_accel * dt * dt;
   }
 
-  const ControlOutput control = closed_loop_control.open_loop
-                                    ? open_loop_control(closed_loop_control.actuation, steer_before, dt)
-                                    : closed_loop_control;
+  ControlOutput control = closed_loop_control;
+  if (control.open_loop) {
+    Actuation scheduled = control.actuation;
+    scheduled.drive_torque_Nm = limiter_.drive_torque_Nm(scheduled.drive_torque_Nm);
+    control = open_loop_control(scheduled, steer_before, dt);
+  }
 
   // 2. Block B at the new steering angle, fed the controller's resolved
   // acceleration and Block A outputs (TRAJ.C calls invdyn(ax, ay, ohm2, dqk, del)).
   const ThesisInverseDynamicsInput in{control.accel_cmd_body_mps2, control.block_a.omega2_radps,
                                       control.block_a.yaw_rate_radps, steer_rad_};
-  const ThesisInverseDynamicsOutput inv = thesis_inverse_dynamics(robot_, in);
+  ThesisInverseDynamicsOutput inv = thesis_inverse_dynamics(robot_, in);
   if (!inv.solved) throw NumericalFault("thesis loop: the 5x5 system of eq. 3.56 is singular at delta = " +
                                         std::to_string(steer_rad_) + " rad");
+  double drive_torque_Nm = inv.drive_torque_Nm;
+  if (!control.open_loop) {
+    drive_torque_Nm = limiter_.drive_torque_Nm(inv.drive_torque_Nm);
+    if (limiter_.period().drive_saturated) {
+      // The drive saturates: a + lambda e with Block B's tau_1 = the clamped torque (header).
+      const Vec2 e(std::cos(steer_rad_), robot_.rear_axle_to_cm_m / robot_.wheelbase_m * std::sin(steer_rad_));
+      ThesisInverseDynamicsInput along = in;
+      along.accel_body_mps2 += e;
+      const double tau_per_lambda = thesis_inverse_dynamics(robot_, along).drive_torque_Nm - inv.drive_torque_Nm;
+      if (!(std::abs(tau_per_lambda) > 0.0) || !std::isfinite(tau_per_lambda))
+        throw NumericalFault("thesis loop: drive torque does not move the robot at delta = " + std::to_string(steer_rad_));
+      ThesisInverseDynamicsInput clipped = in;
+      clipped.accel_body_mps2 += ((drive_torque_Nm - inv.drive_torque_Nm) / tau_per_lambda) * e;
+      inv = thesis_inverse_dynamics(robot_, clipped);
+      if (!inv.solved) throw NumericalFault("thesis loop: the 5x5 system of eq. 3.56 is singular at delta = " +
+                                            std::to_string(steer_rad_) + " rad");
+    }
+  }
 
-  // 3. Block C: returns the commanded acceleration by construction.
-  const ThesisAccelerations acc = thesis_forward_dynamics(robot_, inv.drive_torque_Nm, inv.forces, steer_rad_);
+  // 3. Block C: returns the commanded acceleration by construction (the
+  // clamped drive's acceleration when the drive saturates).
+  const ThesisAccelerations acc = thesis_forward_dynamics(
+      robot_, limiter_.period().drive_saturated ? drive_torque_Nm : inv.drive_torque_Nm, inv.forces, steer_rad_);
 
   // 4. Wheel rates: Block A's rates plus one Euler step of Block C's.
   const std::array<double, 3> block_a_rates{control.block_a.omega1_radps, control.block_a.omega2_radps,
@@ -119,8 +144,10 @@ StepReport ThesisPlant::advance(const ControlOutput& closed_loop_control, double
     throw NumericalFault("thesis loop: non-finite state");
 
   StepReport report;
-  report.applied_drive_torque_Nm = inv.drive_torque_Nm;
+  report.applied_drive_torque_Nm = limiter_.period().drive_saturated ? drive_torque_Nm : inv.drive_torque_Nm;
   report.forces = inv.forces;
+  report.actuators = limiter_.period();
+  if (control.open_loop) report.actuators.drive_torque_Nm = report.applied_drive_torque_Nm;
   return report;
 }
 

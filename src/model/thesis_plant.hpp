@@ -28,8 +28,20 @@
 // with u-dot the one unknown; tau_1 from Block B is affine in a, hence in
 // u-dot, so two Block B evaluations give u-dot. Steps 2-6 then run as in the
 // closed loop, and Block B returns the applied tau_1 by construction.
+//
+// Actuator limits (model/actuator_limits.hpp): the steering reference is
+// rate-limited before step 1 and the realistic servo's torque clamped in it
+// (the ideal servo has J_w1 = 0 and no torque: tau_s is recorded as 0). The
+// loop's drive torque is its own Block B's at step 2; when it exceeds the
+// limit, the acceleration handed to Block C is moved along the rolling
+// direction e(delta) = (cos delta, (c/b) sin delta), the only direction the
+// drive acts in, to a + lambda e with Block B's tau_1 = the clamped torque
+// (tau_1 is affine in a: two Block B evaluations give lambda, as in the open
+// loop). In the open loop the scheduled torque is clamped before it is
+// converted to an acceleration.
 
 #include "controller/steering_servo.hpp"
+#include "model/actuator_limits.hpp"
 #include "runner/plant.hpp"
 #include "scene/scene.hpp"
 
@@ -43,11 +55,13 @@ class ThesisPlant : public Plant {
   std::string name() const override { return "thesis"; }
   PlanarState state() const override;
   StepReport advance(const ControlOutput& control, double dt_s) override;
+  void set_actuator_limits(const ActuatorLimits& limits) { limiter_ = ActuatorLimiter(limits); }
 
  private:
   TricycleParams robot_;
   SteeringServoParams servo_;
   ThesisLoopOptions options_;
+  ActuatorLimiter limiter_;
   Vec2 start_position_m_;
   // Loop variables of TRAJ.C, double precision.
   Vec2 position_m_;                 // X, Y (world)

@@ -42,6 +42,7 @@ std::string scene_to_toml(const Scene& s) {
   o << "steer_limit_rad = " << f(s.law.steer_limit_rad) << "\n";
   o << "creep_accel_mps2 = " << f(s.law.creep_accel_mps2) << "\n";
   o << "block_b_accel = " << (s.law.block_b_accel == BlockBAccel::Command ? "\"command\"" : "\"feasible\"") << "\n";
+  o << "saturation = " << toml_quoted(to_string(s.law.saturation)) << "\n";
 
   o << "\n[repulsion]\n";
   o << "stiffness = " << f(s.repulsion.stiffness_N_per_m2) << "\n";
@@ -67,6 +68,14 @@ std::string scene_to_toml(const Scene& s) {
     else
       o << name << " = " << f(v) << "\n";
   }
+  // No limit is the absence of the key (TOML's inf would do, but a reader need not know it).
+  const auto limit = [&](const char* name, double v) {
+    if (v == ActuatorLimits::kUnlimited) o << "# " << name << " unlimited\n";
+    else o << name << " = " << f(v) << "\n";
+  };
+  limit("max_drive_torque_Nm", s.actuator_limits.max_drive_torque_Nm);
+  limit("max_steer_torque_Nm", s.actuator_limits.max_steer_torque_Nm);
+  limit("max_steer_rate_radps", s.actuator_limits.max_steer_rate_radps);
 
   if (s.expect.outcome || s.expect.reach_time_s || s.expect.min_clearance_m) {
     o << "\n[expect]\n";

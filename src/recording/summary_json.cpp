@@ -40,6 +40,8 @@ nlohmann::json summary_json(const Scene& scene, const RunSummary& summary, const
   j["forward_speed_reversals"] = summary.forward_speed_reversals;
   j["stops"] = summary.stops;
   j["heading_turned_rad"] = summary.heading_turned_rad;
+  j["drive_saturated_fraction"] = summary.drive_saturated_fraction;
+  j["steer_saturated_fraction"] = summary.steer_saturated_fraction;
   j["duration_s"] = scene.duration_s;
   j["control_period_s"] = scene.control_period_s;
   j["settings"] = settings;

@@ -16,7 +16,9 @@ const std::vector<std::string>& trajectory_fixed_columns() {
       "drive_torque_Nm", "clearance_m", "Fx1_N",       "Fy1_N",            "Fx2_N",            "Fy2_N",
       "Fx3_N",        "Fy3_N",        "Gx1_N",         "Gy1_N",            "Gx2_N",            "Gy2_N",
       "Gx3_N",        "Gy3_N",        "accel_cmd_x_mps2", "accel_cmd_y_mps2", "sensed_x_m",     "sensed_y_m",
-      "sensed_range_m", "accel_feasible_x_mps2", "accel_feasible_y_mps2", "rolling_speed_mps"};
+      "sensed_range_m", "accel_feasible_x_mps2", "accel_feasible_y_mps2", "rolling_speed_mps",
+      // Actuators (model/actuator_limits.hpp): what was asked beside drive_torque_Nm (applied), then tau_s.
+      "drive_torque_cmd_Nm", "steer_torque_cmd_Nm", "steer_torque_Nm"};
   return columns;
 }
 
@@ -90,6 +92,9 @@ void write_trajectory_csv(std::ostream& out, const std::vector<RunRecord>& rows)
       empty_cells(out, 2);
     }
     cell(out, r.rolling_speed_mps);
+    cell(out, r.drive_torque_cmd_Nm);
+    if (r.steer_torque_cmd_Nm) cell(out, *r.steer_torque_cmd_Nm); else empty_cells(out, 1);
+    if (r.steer_torque_Nm) cell(out, *r.steer_torque_Nm); else empty_cells(out, 1);
     for (const auto& name : extra_names) {
       if (auto it = r.extras.find(name); it != r.extras.end()) cell(out, it->second); else empty_cells(out, 1);
     }

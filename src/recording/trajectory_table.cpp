@@ -57,6 +57,9 @@ TrajectoryTable trajectory_table(const std::vector<RunRecord>& rows) {
       skip(2);
     }
     put(r.rolling_speed_mps);
+    put(r.drive_torque_cmd_Nm);
+    if (r.steer_torque_cmd_Nm) put(*r.steer_torque_cmd_Nm); else skip(1);
+    if (r.steer_torque_Nm) put(*r.steer_torque_Nm); else skip(1);
     // The extra columns and each row's extras are both sorted by name: one merge walk.
     std::size_t e = fixed;
     for (const auto& [name, value] : r.extras) {

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "controller/thesis_controller.hpp"
+#include "model/actuator_limits.hpp"
 #include "model/planar_state.hpp"
 
 namespace trike {
@@ -16,6 +17,7 @@ namespace trike {
 struct StepReport {
   double applied_drive_torque_Nm = 0.0;  // tau_1 the plant actually applied
   std::optional<WheelForces> forces;     // the plant's own F/G, when it models them
+  ActuatorPeriod actuators;              // commanded and applied tau_1, tau_s; saturation (model/actuator_limits.hpp)
   // Plant-specific extra columns for the trajectory (name -> value), e.g.
   // Bullet's contact forces and slip. Names carry units.
   std::map<std::string, double> extras;

@@ -31,15 +31,20 @@ const std::vector<std::string>& plant_names() {
 }
 
 std::unique_ptr<Plant> make_plant(const std::string& name, const Scene& scene) {
+  // Every plant applies the scene's actuator limits (model/actuator_limits.hpp).
+  auto limited = [&](auto plant) {
+    plant->set_actuator_limits(scene.actuator_limits);
+    return std::unique_ptr<Plant>(std::move(plant));
+  };
   if (name == "thesis")
-    return std::make_unique<ThesisPlant>(scene.robot, scene.steering, scene.thesis, scene.start_position_m,
-                                         heading_rad(scene));
+    return limited(std::make_unique<ThesisPlant>(scene.robot, scene.steering, scene.thesis, scene.start_position_m,
+                                                 heading_rad(scene)));
   // PLANT "exact": the exact analytic plant's area adds its branch here.
   if (name == "exact")
-    return std::make_unique<ExactPlant>(scene.robot, scene.steering, scene.exact, scene.start_position_m,
-                                        heading_rad(scene));
+    return limited(std::make_unique<ExactPlant>(scene.robot, scene.steering, scene.exact, scene.start_position_m,
+                                                heading_rad(scene)));
   // PLANT "bullet": the Bullet area adds its branch here.
-  if (name == "bullet") return std::make_unique<BulletPlant>(scene);
+  if (name == "bullet") return limited(std::make_unique<BulletPlant>(scene));
   throw InputError("--plant: unknown plant '" + name + "' (valid: " + joined_plant_names() + ")");
 }
 
@@ -62,6 +67,7 @@ ThesisController make_controller(const Scene& scene) {
   params.goal_m = scene.goal_position_m;
   params.control_period_s = scene.control_period_s;
   params.law = scene.law;
+  params.law.max_drive_torque_Nm = scene.actuator_limits.max_drive_torque_Nm;  // what rescaling fits tau_1 to
   return ThesisController(scene.robot, params);
 }
 
@@ -77,7 +83,12 @@ nlohmann::json plant_settings_json(const std::string& name, const Scene& scene) 
                      {"speed_floor_mps", scene.law.speed_floor_mps},
                      {"steer_limit_rad", scene.law.steer_limit_rad},
                      {"creep_accel_mps2", scene.law.creep_accel_mps2},
-                     {"block_b_accel", scene.law.block_b_accel == BlockBAccel::Command ? "command" : "feasible"}};
+                     {"block_b_accel", scene.law.block_b_accel == BlockBAccel::Command ? "command" : "feasible"},
+                     {"saturation", to_string(scene.law.saturation)}};
+  const auto limit = [](double v) { return v < ActuatorLimits::kUnlimited ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  j["actuator_limits"] = {{"max_drive_torque_Nm", limit(scene.actuator_limits.max_drive_torque_Nm)},
+                          {"max_steer_torque_Nm", limit(scene.actuator_limits.max_steer_torque_Nm)},
+                          {"max_steer_rate_radps", limit(scene.actuator_limits.max_steer_rate_radps)}};
   j["repulsion"] = {{"stiffness", scene.repulsion.stiffness_N_per_m2},
                     {"damping", scene.repulsion.damping_Ns_per_m},
                     {"influence_radius_m", scene.repulsion.influence_radius_m},

@@ -77,6 +77,7 @@ RunResult run_loop(const Scene& scene, Plant& plant, ObstacleSensor& sensor, Com
     ended = true;
   };
 
+  long long drive_saturated_periods = 0, steer_saturated_periods = 0;
   for (long long k = 0; !ended; ++k) {
     const double t = static_cast<double>(k) * dt;
     PlanarState state;
@@ -118,6 +119,7 @@ RunResult run_loop(const Scene& scene, Plant& plant, ObstacleSensor& sensor, Com
     row.state = state;
     row.command = act;
     row.drive_torque_Nm = act.drive_torque_Nm;
+    row.drive_torque_cmd_Nm = act.drive_torque_Nm;
     if (cmd.closed_loop) {
       if (forces_finite(cmd.output.block_b.forces)) row.forces = cmd.output.block_b.forces;
       if (cmd.output.accel_cmd_world_mps2.allFinite()) row.accel_cmd_world_mps2 = cmd.output.accel_cmd_world_mps2;
@@ -173,6 +175,11 @@ RunResult run_loop(const Scene& scene, Plant& plant, ObstacleSensor& sensor, Com
       break;
     }
     row.drive_torque_Nm = report.applied_drive_torque_Nm;
+    row.drive_torque_cmd_Nm = report.actuators.drive_torque_cmd_Nm;
+    row.steer_torque_cmd_Nm = report.actuators.steer_torque_cmd_Nm;
+    row.steer_torque_Nm = report.actuators.steer_torque_Nm;
+    drive_saturated_periods += report.actuators.drive_saturated ? 1 : 0;
+    steer_saturated_periods += report.actuators.steer_saturated ? 1 : 0;
     if (report.forces) row.forces = *report.forces;
     // A missing cell rather than NaN; the report's map is moved, not copied.
     row.extras = std::move(report.extras);
@@ -209,6 +216,10 @@ RunResult run_loop(const Scene& scene, Plant& plant, ObstacleSensor& sensor, Com
     }
     if (r.clearance_m && (!summary.min_clearance_m || *r.clearance_m < *summary.min_clearance_m))
       summary.min_clearance_m = r.clearance_m;
+  }
+  if (summary.steps > 0) {
+    summary.drive_saturated_fraction = static_cast<double>(drive_saturated_periods) / summary.steps;
+    summary.steer_saturated_fraction = static_cast<double>(steer_saturated_periods) / summary.steps;
   }
   if (infeasible_rows > 0) summary.infeasible_accel_rms_mps2 = std::sqrt(infeasible_sq / infeasible_rows);
   if (!result.rows.empty()) {

@@ -38,6 +38,9 @@ struct RunRecord {
   PlanarState state;
   Actuation command;                          // steer_cmd_rad from here
   double drive_torque_Nm = 0.0;               // tau_1 applied by the plant (commanded on the last row)
+  double drive_torque_cmd_Nm = 0.0;           // tau_1 asked of the plant (model/actuator_limits.hpp)
+  std::optional<double> steer_torque_cmd_Nm;  // servo tau_s asked for, end of the period; none on the last row
+  std::optional<double> steer_torque_Nm;      // servo tau_s applied, end of the period; none on the last row
   std::optional<WheelForces> forces;          // plant's own F, G if modelled, else Block B's; none open loop
   std::optional<Vec2> accel_cmd_world_mps2;   // controller's resolved acceleration (A_T, A_Q); none open loop
   std::optional<double> clearance_m;          // footprint to nearest obstacle surface; none without obstacles
@@ -67,6 +70,10 @@ struct RunSummary {
   int forward_speed_reversals = 0;  // sign changes of u, ignoring |u| <= kReversalDeadBand_mps
   int stops = 0;                    // |u| fell below kStopSpeed_mps after exceeding kMovingSpeed_mps
   double heading_turned_rad = 0.0;  // sum of |heading change| between rows
+  // Fractions of the plant's periods in which an actuator saturated
+  // (ActuatorPeriod::drive_saturated, steer_saturated); 0 without steps.
+  double drive_saturated_fraction = 0.0;
+  double steer_saturated_fraction = 0.0;
 };
 
 inline constexpr double kReversalDeadBand_mps = 1e-3;

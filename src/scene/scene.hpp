@@ -10,6 +10,7 @@
 #include "controller/impedance.hpp"
 #include "controller/repulsion.hpp"
 #include "controller/steering_servo.hpp"
+#include "model/actuator_limits.hpp"
 #include "model/planar_state.hpp"
 #include "model/tricycle_params.hpp"
 
@@ -84,6 +85,7 @@ struct Scene {
   RepulsionParams repulsion;
   std::vector<Obstacle> obstacles;
   TricycleParams robot;
+  ActuatorLimits actuator_limits;  // robot.max_drive_torque_Nm, max_steer_torque_Nm, max_steer_rate_radps
 
   ThesisLoopOptions thesis;
   ExactPlantOptions exact;

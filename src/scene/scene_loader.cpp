@@ -187,6 +187,26 @@ std::optional<SceneIssue> find_issue(const Scene& s) {
       return issue("goal.position_m", "the goal " + format_point(s.goal_position_m) + " lies inside " + where);
   }
 
+  // Actuator limits (model/actuator_limits.hpp): leave a key out for no limit.
+  const auto bad_limit = [&](double v) { return !(v > 0.0); };  // NaN too; +inf (the default) is no limit
+  if (bad_limit(s.actuator_limits.max_drive_torque_Nm))
+    return issue("robot.max_drive_torque_Nm", "expected a torque > 0 (leave the key out for no limit), got " +
+                                                  format_number(s.actuator_limits.max_drive_torque_Nm));
+  if (bad_limit(s.actuator_limits.max_steer_torque_Nm))
+    return issue("robot.max_steer_torque_Nm", "expected a torque > 0 (leave the key out for no limit), got " +
+                                                  format_number(s.actuator_limits.max_steer_torque_Nm));
+  if (bad_limit(s.actuator_limits.max_steer_rate_radps))
+    return issue("robot.max_steer_rate_radps", "expected a rate > 0 (leave the key out for no limit), got " +
+                                                   format_number(s.actuator_limits.max_steer_rate_radps));
+  if (s.actuator_limits.steer_torque_limited() && s.steering.mode == SteeringMode::Ideal)
+    return issue("robot.max_steer_torque_Nm",
+                 "limits the realistic servo's torque; the ideal servo (controller.steering = \"ideal\") is a "
+                 "kinematic constraint with no torque of its own (J_w1 = 0); set controller.steering = "
+                 "\"realistic\" or remove the key");
+  if (s.law.saturation != ForceSaturation::Clip && !s.actuator_limits.drive_limited())
+    return issue("controller.saturation",
+                 "rescaling needs a drive limit to rescale to; set robot.max_drive_torque_Nm or use \"clip\"");
+
   const std::vector<std::string> robot_errors = s.robot.validate();
   if (!robot_errors.empty()) {
     const std::string& m = robot_errors.front();
@@ -446,7 +466,8 @@ Scene read_scene(const toml::table& root, const std::string& file, const std::st
   if (auto t = r.table(root, "", "controller")) {
     r.check_keys(*t, "controller", {"stiffness_N_per_m", "damping_Ns_per_m", "steering",
                                     "steering_stiffness_Nm_per_rad", "steering_damping_factor", "law",
-                                    "speed_floor_mps", "steer_limit_rad", "creep_accel_mps2", "block_b_accel"});
+                                    "speed_floor_mps", "steer_limit_rad", "creep_accel_mps2", "block_b_accel",
+                                    "saturation"});
     if (auto v = r.number(*t, "controller", "stiffness_N_per_m")) s.attraction.stiffness_N_per_m = *v;
     if (auto v = r.number(*t, "controller", "damping_Ns_per_m")) s.attraction.damping_Ns_per_m = *v;
     if (auto c = r.choice(*t, "controller", "steering", {"ideal", "realistic"}))
@@ -458,6 +479,8 @@ Scene read_scene(const toml::table& root, const std::string& file, const std::st
     if (auto v = r.number(*t, "controller", "speed_floor_mps")) s.law.speed_floor_mps = *v;
     if (auto v = r.number(*t, "controller", "steer_limit_rad")) s.law.steer_limit_rad = *v;
     if (auto v = r.number(*t, "controller", "creep_accel_mps2")) s.law.creep_accel_mps2 = *v;
+    if (auto c = r.choice(*t, "controller", "saturation", {"clip", "rescale", "rescale_uniform"}))
+      s.law.saturation = static_cast<ForceSaturation>(*c);
     if (auto c = r.choice(*t, "controller", "block_b_accel", {"command", "feasible"}))
       s.law.block_b_accel = *c == 0 ? BlockBAccel::Command : BlockBAccel::Feasible;
   }
@@ -509,7 +532,12 @@ Scene read_scene(const toml::table& root, const std::string& file, const std::st
   }
 
   if (auto t = r.table(root, "", "robot")) {
-    r.check_keys(*t, "robot", tricycle_param_names());
+    std::vector<std::string> robot_keys = tricycle_param_names();
+    robot_keys.insert(robot_keys.end(), {"max_drive_torque_Nm", "max_steer_torque_Nm", "max_steer_rate_radps"});
+    r.check_keys(*t, "robot", robot_keys);
+    if (auto v = r.number(*t, "robot", "max_drive_torque_Nm")) s.actuator_limits.max_drive_torque_Nm = *v;
+    if (auto v = r.number(*t, "robot", "max_steer_torque_Nm")) s.actuator_limits.max_steer_torque_Nm = *v;
+    if (auto v = r.number(*t, "robot", "max_steer_rate_radps")) s.actuator_limits.max_steer_rate_radps = *v;
     for (const auto& name : tricycle_param_names())
       if (auto v = r.number(*t, "robot", name)) {
         // A negative inertia is the struct's "derive it" sentinel, never a

@@ -89,6 +89,21 @@ def test_scene_get_copy_and_numpy_values():
     assert isinstance(scene.robot, trike.Robot)
 
 
+def test_actuator_limits_by_name(short_scene_file):
+    scene = trike.Scene.load(short_scene_file)
+    assert scene.get("robot.max_drive_torque_Nm") == float("inf")  # no key: no limit
+    free = trike.run(scene, "exact").trajectory
+    limit = 0.25 * float(np.max(np.abs(free["drive_torque_Nm"])))
+    scene.set("robot.max_drive_torque_Nm", limit)
+    assert scene.get("robot.max_drive_torque_Nm") == limit
+    t = trike.run(scene, "exact").trajectory
+    applied, asked = t["drive_torque_Nm"][:-1], t["drive_torque_cmd_Nm"][:-1]  # the last row is not applied
+    assert np.all(np.abs(applied) <= limit)
+    assert np.any(np.abs(asked) > limit)
+    with pytest.raises(trike.InputError, match="robot.max_drive_torque_Nm"):
+        scene.set("robot.max_drive_torque_Nm", -1.0)
+
+
 def test_runs_in_threads_give_the_same_results(short_scene_file):
     # The GIL is released during a run: runs from a thread pool are
     # independent and give what a run alone gives.
