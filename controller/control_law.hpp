@@ -34,12 +34,12 @@ enum class BlockBAccel {
 // controller/force_rescaling.hpp).
 enum class ForceSaturation {
   Clip,            // the plant clips; the controller does not know (default)
-  Rescale,         // shrink the attraction first, the repulsion only if it alone does not fit
-  RescaleUniform,  // shrink the whole command by one factor
+  Rescale,                // shrink the whole command by one factor
+  RescaleRepulsionFirst,  // shrink the attraction first, the repulsion only if it alone does not fit
 };
 
 inline const char* to_string(ForceSaturation s) {
-  return s == ForceSaturation::Clip ? "clip" : s == ForceSaturation::Rescale ? "rescale" : "rescale_uniform";
+  return s == ForceSaturation::Clip ? "clip" : s == ForceSaturation::Rescale ? "rescale" : "rescale_repulsion_first";
 }
 
 struct ControlLawParams {

@@ -91,7 +91,7 @@ ControlOutput ThesisController::update(const PlanarState& measured, const std::v
 
   // Cartesian force rescaling (controller.saturation; force_rescaling.hpp):
   // shrink the command so that Block B's tau_1 fits the drive's limit,
-  // keeping its direction (per part: attraction first, then the repulsion).
+  // keeping its direction (rescale_repulsion_first: the attraction first).
   if (params_.law.saturation != ForceSaturation::Clip &&
       params_.law.max_drive_torque_Nm < std::numeric_limits<double>::infinity()) {
     auto tau = [&](const Vec2& accel_cmd_body) {
@@ -102,8 +102,8 @@ ControlOutput ThesisController::update(const PlanarState& measured, const std::v
     const CommandScale k = scale_command_for_drive_limit(
         tau, R.transpose() * out.attraction_accel_world_mps2, R.transpose() * out.repulsion_accel_world_mps2,
         params_.law.max_drive_torque_Nm,
-        params_.law.saturation == ForceSaturation::Rescale ? RescalePriority::RepulsionFirst
-                                                           : RescalePriority::Uniform);
+        params_.law.saturation == ForceSaturation::RescaleRepulsionFirst ? RescalePriority::RepulsionFirst
+                                                                         : RescalePriority::Uniform);
     out.attraction_scale = k.attraction;
     out.repulsion_scale = k.repulsion;
     out.attraction_accel_world_mps2 *= k.attraction;

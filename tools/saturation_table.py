@@ -4,13 +4,14 @@
 clipping, from runs of the trike binary.
 
 For Fig. 5.4b, Fig. 5.10b and the initial-heading sweep of Fig. 5.1b
-(tests/regression/headings_sweep.toml) on the exact plant and on Bullet:
+(tests/regression/headings_sweep.toml) under the thesis law, and Fig. 5.4b
+and 5.10b under the curvature law, on the exact plant and on Bullet:
   1. the unsaturated run (no limits);
   2. robot.max_drive_torque_Nm at 100 %, 50 % and 25 % of the exact plant's
      unsaturated peak |tau_1| for that scene (one actuator for both plants),
      with controller.saturation = clip and rescale; on the two obstacle
-     figures also rescale_uniform, which measures whether the repulsion's
-     priority matters (without obstacles the two rescalings are the same).
+     figures also rescale_repulsion_first, which measures whether the
+     repulsion should keep priority (without obstacles the two are the same).
 Each saturated row gives the outcome, reach time, minimum clearance, the
 path's deviation from the same plant's unsaturated run (the largest distance
 from a point of the path to the unsaturated path, a polyline: a geometric
@@ -18,9 +19,10 @@ measure, blind to a slower traversal of the same path) and the time the drive
 was saturated (drive_saturated_fraction times the simulated time).
 
 usage: tools/saturation_table.py TRIKE_BINARY OUT_DIR [--jobs N] [--readme README.md]
+(needs NumPy, as the Python tests do: tools/install-deps.sh)
 
 All runs go through `trike batch` (two batches: the unsaturated runs, then
-the saturated ones), --jobs 2 by default. With --readme the table replaces the
+the saturated ones), --jobs 2 by default; an existing OUT_DIR is resumed. With --readme the table replaces the
 text between <!-- saturation:begin --> and <!-- saturation:end -->.
 """
 import argparse
@@ -43,8 +45,11 @@ HEADINGS = [0, 45, 90, 135, 180, 225, 270, 315]
 
 def cases():
     """(label, base scene, extra axes, modes)."""
-    out = [("fig5_4b", "scenes/fig5_4b.toml", {}, ["clip", "rescale", "rescale_uniform"]),
-           ("fig5_10b", "scenes/fig5_10b.toml", {}, ["clip", "rescale", "rescale_uniform"])]
+    modes = ["clip", "rescale", "rescale_repulsion_first"]
+    out = [("fig5_4b", "scenes/fig5_4b.toml", {}, modes),
+           ("fig5_10b", "scenes/fig5_10b.toml", {}, modes),
+           ("fig5_4b curvature", "scenes/fig5_4b.toml", {"controller.law": ["curvature"]}, modes),
+           ("fig5_10b curvature", "scenes/fig5_10b.toml", {"controller.law": ["curvature"]}, modes)]
     for h in HEADINGS:
         out.append((f"fig5_1b {h}°", "scenes/fig5_1b.toml", {"start.heading_deg": [float(h)]}, ["clip", "rescale"]))
     return out
@@ -68,6 +73,8 @@ def write_sweep(path, base, axes):
 def batch(trike, sweeps, out, jobs):
     args = [trike, "batch"] + [a for s in sweeps for a in ("--sweep", s)]
     args += ["--plants", ",".join(PLANTS), "--jobs", str(jobs), "--out", out]
+    if os.path.exists(os.path.join(out, "batch.json")):
+        args.append("--resume")  # an interrupted table goes on where it stopped
     # Exit 1 is a run that did not reach or an [expect] of a thesis-plant
     # scene: the table reports outcomes, it does not judge them.
     r = subprocess.run(args, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
@@ -88,7 +95,9 @@ def path_xy(directory):
     with open(os.path.join(directory, "trajectory.csv"), newline="") as f:
         r = csv.DictReader(f)
         xy = np.array([[float(row["x_m"]), float(row["y_m"])] for row in r])
-    return xy
+    # Every 10th row (0.1 s, at most a few cm of path) and the last: a chord
+    # of 3 cm on a 1 m radius is 0.1 mm from the arc.
+    return np.vstack([xy[::10], xy[-1:]])
 
 
 def max_distance_to_polyline(points, polyline):
@@ -138,7 +147,7 @@ def main():
     def label_of(row):
         if row["scene"].startswith("fig5_1b"):
             return f"fig5_1b {int(float(row['start.heading_deg']))}°"
-        return row["scene"]
+        return row["scene"] + (" curvature" if row.get("controller.law") == "curvature" else "")
 
     free = {}
     for row in free_rows:

@@ -479,7 +479,7 @@ Scene read_scene(const toml::table& root, const std::string& file, const std::st
     if (auto v = r.number(*t, "controller", "speed_floor_mps")) s.law.speed_floor_mps = *v;
     if (auto v = r.number(*t, "controller", "steer_limit_rad")) s.law.steer_limit_rad = *v;
     if (auto v = r.number(*t, "controller", "creep_accel_mps2")) s.law.creep_accel_mps2 = *v;
-    if (auto c = r.choice(*t, "controller", "saturation", {"clip", "rescale", "rescale_uniform"}))
+    if (auto c = r.choice(*t, "controller", "saturation", {"clip", "rescale", "rescale_repulsion_first"}))
       s.law.saturation = static_cast<ForceSaturation>(*c);
     if (auto c = r.choice(*t, "controller", "block_b_accel", {"command", "feasible"}))
       s.law.block_b_accel = *c == 0 ? BlockBAccel::Command : BlockBAccel::Feasible;
