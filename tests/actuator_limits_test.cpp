@@ -128,8 +128,9 @@ TEST(ActuatorLimits, IdealServoTurnsNoFasterThanTheRateLimit) {
     // Round-off of delta (|delta| < pi) divided by dt = 0.01 s for the analytic plants; Bullet: 1 % of the limit.
     const double slack = bullet ? 0.01 * 0.2 : 1e-12;
     for (std::size_t k = 1; k < r.rows.size(); ++k) {
-      const double rate = std::remainder(r.rows[k].state.steer_rad - r.rows[k - 1].state.steer_rad, 2 * std::numbers::pi) /
-                          scene.control_period_s;
+      const double rate =
+          std::remainder(r.rows[k].state.steer_rad - r.rows[k - 1].state.steer_rad, 2 * std::numbers::pi) /
+          scene.control_period_s;
       EXPECT_LE(std::abs(rate), 0.2 + slack) << plant << " row " << k;
     }
   }

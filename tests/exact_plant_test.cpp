@@ -244,7 +244,7 @@ TEST(ExactPlant, ReportsForcesTorqueAndStateFromTheConstraints) {
   // Front wheel spin equation (3.51) closes with the reported force and the
   // end-of-period state: I_w1 omega-dot_1 = tau_1 - G_x1 r_w1.
   const ReferenceDynamicsResult end =
-      reference_forward_dynamics(p, ReferenceDynamicsOptions{}, plant.dynamic_state(), 0.5, r.extras.at("steer_torque_Nm"));
+      reference_forward_dynamics(p, ReferenceDynamicsOptions{}, plant.dynamic_state(), 0.5, r.actuators.steer_torque_Nm);
   EXPECT_NEAR(r.forces->friction_N[0].x(), end.forces.friction_N[0].x(), 1e-12);
   EXPECT_TRUE(Near(r.extras.at("kinetic_energy_J"), plant.kinetic_energy_J(), 1e-15));
   const PlanarState s = plant.state();

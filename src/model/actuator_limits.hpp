@@ -50,12 +50,12 @@ struct ActuatorLimits {
 
 // What the actuators did over one control period.
 struct ActuatorPeriod {
-  double drive_torque_cmd_Nm = 0.0;   // tau_1 asked for
-  double drive_torque_Nm = 0.0;       // tau_1 applied
-  double steer_torque_cmd_Nm = 0.0;   // the servo law's tau_s at the period's last evaluation
-  double steer_torque_Nm = 0.0;       // tau_s applied there
-  bool drive_saturated = false;       // |tau_1 cmd| > limit
-  bool steer_saturated = false;       // the rate limit moved the reference, or tau_s was clamped at any evaluation
+  double drive_torque_cmd_Nm = 0.0;  // tau_1 asked for
+  double drive_torque_Nm = 0.0;      // tau_1 applied
+  double steer_torque_cmd_Nm = 0.0;  // the servo law's tau_s at the period's last evaluation
+  double steer_torque_Nm = 0.0;      // tau_s applied there
+  bool drive_saturated = false;      // |tau_1 cmd| > limit
+  bool steer_saturated = false;      // the rate limit moved the reference, or tau_s was clamped at any evaluation
 };
 
 class ActuatorLimiter {
@@ -100,8 +100,7 @@ class ActuatorLimiter {
   // The realistic servo's torque through the limit; call it wherever the
   // plant evaluates the servo law within the period.
   double steer_torque_Nm(double servo_law_torque_Nm) {
-    const double applied =
-        std::clamp(servo_law_torque_Nm, -limits_.max_steer_torque_Nm, limits_.max_steer_torque_Nm);
+    const double applied = std::clamp(servo_law_torque_Nm, -limits_.max_steer_torque_Nm, limits_.max_steer_torque_Nm);
     if (applied != servo_law_torque_Nm) period_.steer_saturated = true;
     period_.steer_torque_cmd_Nm = servo_law_torque_Nm;
     period_.steer_torque_Nm = applied;
