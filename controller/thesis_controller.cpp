@@ -12,7 +12,7 @@
 namespace trike {
 
 ThesisController::ThesisController(const TricycleParams& robot, const ControllerParams& params)
-    : robot_(robot), params_(params) {}
+    : robot_(robot), params_(params), dynamics_(robot) {}
 
 void ThesisController::reset() { previous_accel_body_mps2_ = Vec2::Zero(); }
 
@@ -49,6 +49,11 @@ ControlOutput ThesisController::update(const PlanarState& measured, const std::v
   const Eigen::Matrix2d R = body_to_world(measured.heading_rad);
   const double virtual_mass_kg = robot_.frame_mass_kg;  // TRAJ.C: kp/M, kv/M
   const bool curvature = params_.law.law == ControlLaw::Curvature;
+  // What the laws and the split read of the measured state, computed once:
+  // the body-frame velocity (measured.body_velocity_mps(), bit for bit) and
+  // delta's sine and cosine.
+  const Vec2 v_body_measured = R.transpose() * measured.velocity_mps;
+  const SinCos steer(measured.steer_rad);
 
   // Velocity handed to Block A and damped by the impedance (header comment).
   // The curvature law damps the measured velocity: it has no a dt_c carry.
@@ -61,17 +66,20 @@ ControlOutput ThesisController::update(const PlanarState& measured, const std::v
       impedance_acceleration(params_.attraction, virtual_mass_kg, params_.goal_m, measured.position_m, v);
   out.repulsion_accel_world_mps2 =
       total_repulsive_force(params_.repulsion, measured.position_m, v, obstacle_points) / virtual_mass_kg;
-
   if (const SensedPoint* nearest = nearest_point(obstacle_points)) {
     out.has_obstacle = true;
     out.nearest_obstacle = *nearest;
   }
 
-  const FeasibleAccelLine line = feasible_accel_line(robot_, measured);
-  out.rolling_speed_mps = rolling_speed_from_velocity(robot_, measured.steer_rad, measured.body_velocity_mps());
-  // Block A: the thesis law's of v_A, the curvature law's of the measured velocity.
-  const Vec2 v_body = measured.body_velocity_mps();
+  out.rolling_speed_mps = rolling_speed_from_velocity(robot_, steer, v_body_measured);
+  const FeasibleAccelLine line = feasible_accel_line(robot_, steer, measured.steer_rate_radps, out.rolling_speed_mps);
+  // Block A: the thesis law's of v_A, the curvature law's of the measured
+  // velocity; neither depends on this period's command, so Block B's system
+  // is prepared once for every command below.
+  const Vec2& v_body = v_body_measured;
   out.block_a = inverse_kinematics(robot_, curvature ? v_body : Vec2(R.transpose() * v));
+  const ThesisBlockBSystem system =
+      dynamics_.block_b_system(out.block_a.omega2_radps, out.block_a.yaw_rate_radps, steer);
   // What each law hands Block B for a body-frame command (affine in it, but
   // for the curvature law's creep floor).
   auto block_b_accel_of = [&](const Vec2& accel_cmd_body) -> Vec2 {
@@ -84,10 +92,6 @@ ControlOutput ThesisController::update(const PlanarState& measured, const std::v
       rolling_accel = std::max(rolling_accel, params_.law.creep_accel_mps2);
     return line.offset_mps2 + rolling_accel * line.direction;
   };
-  auto block_b_of = [&](const Vec2& accel_cmd_body) {
-    return thesis_inverse_dynamics(robot_, {block_b_accel_of(accel_cmd_body), out.block_a.omega2_radps,
-                                            out.block_a.yaw_rate_radps, measured.steer_rad});
-  };
 
   // Cartesian force rescaling (controller.saturation; force_rescaling.hpp):
   // shrink the command so that Block B's tau_1 fits the drive's limit,
@@ -95,7 +99,7 @@ ControlOutput ThesisController::update(const PlanarState& measured, const std::v
   if (params_.law.saturation != ForceSaturation::Clip &&
       params_.law.max_drive_torque_Nm < std::numeric_limits<double>::infinity()) {
     auto tau = [&](const Vec2& accel_cmd_body) {
-      const ThesisInverseDynamicsOutput b = block_b_of(accel_cmd_body);
+      const ThesisInverseDynamicsOutput b = dynamics_.block_b(system, block_b_accel_of(accel_cmd_body));
       require_solved(b, measured.steer_rad);
       return b.drive_torque_Nm;
     };
@@ -121,16 +125,14 @@ ControlOutput ThesisController::update(const PlanarState& measured, const std::v
     // Block A: steering command from the velocity.
     out.actuation.steer_cmd_rad = out.block_a.steer_rad;
 
-    // Block B: drive torque at the measured steering angle.
+    // Block B: drive torque at the measured steering angle; its system also
+    // gives the feasible part's.
     out.block_b_accel_body_mps2 = block_b_accel_of(out.accel_cmd_body_mps2);
-    out.block_b = thesis_inverse_dynamics(
-        robot_, {out.block_b_accel_body_mps2, out.block_a.omega2_radps, out.block_a.yaw_rate_radps, measured.steer_rad});
+    out.block_b = dynamics_.block_b(system, out.block_b_accel_body_mps2);
     require_solved(out.block_b, measured.steer_rad);
-    out.block_b_feasible =
-        params_.law.block_b_accel == BlockBAccel::Feasible
-            ? out.block_b
-            : thesis_inverse_dynamics(robot_, {out.accel_feasible_body_mps2, out.block_a.omega2_radps,
-                                               out.block_a.yaw_rate_radps, measured.steer_rad});
+    out.block_b_feasible = params_.law.block_b_accel == BlockBAccel::Feasible
+                               ? out.block_b
+                               : dynamics_.block_b(system, out.accel_feasible_body_mps2);
     out.actuation.drive_torque_Nm = out.block_b.drive_torque_Nm;
     previous_accel_body_mps2_ = out.accel_cmd_body_mps2;
     return out;
@@ -141,8 +143,7 @@ ControlOutput ThesisController::update(const PlanarState& measured, const std::v
   out.actuation.steer_cmd_rad = curvature_steer_command(robot_, params_.law, out.accel_cmd_body_mps2, v_body.x(),
                                                         out.rolling_speed_mps);
   out.block_b_accel_body_mps2 = block_b_accel_of(out.accel_cmd_body_mps2);
-  out.block_b = thesis_inverse_dynamics(
-      robot_, {out.block_b_accel_body_mps2, out.block_a.omega2_radps, out.block_a.yaw_rate_radps, measured.steer_rad});
+  out.block_b = dynamics_.block_b(system, out.block_b_accel_body_mps2);
   require_solved(out.block_b, measured.steer_rad);
   out.block_b_feasible = out.block_b;
   out.actuation.drive_torque_Nm = out.block_b.drive_torque_Nm;

@@ -19,13 +19,15 @@ ThesisPlant::ThesisPlant(const TricycleParams& robot, const SteeringServoParams&
       position_m_(start_position_m),
       body_accumulated_m_(Vec2::Zero()),
       heading_rad_(start_heading_rad),
-      rolling_velocity_body_mps_(Vec2::Zero()) {}
+      heading_to_world_(body_to_world(start_heading_rad)),
+      rolling_velocity_body_mps_(Vec2::Zero()),
+      dynamics_(robot) {}
 
 PlanarState ThesisPlant::state() const {
   PlanarState s;
   s.position_m = position_m_;
   s.heading_rad = heading_rad_;
-  s.velocity_mps = body_to_world(heading_rad_) * rolling_velocity_body_mps_;
+  s.velocity_mps = heading_to_world_ * rolling_velocity_body_mps_;
   s.yaw_rate_radps = yaw_rate_radps_;
   s.steer_rad = steer_rad_;
   s.steer_rate_radps = steer_rate_radps_;
@@ -80,11 +82,14 @@ StepReport ThesisPlant::advance(const ControlOutput& closed_loop_control, double
     control = open_loop_control(scheduled, steer_before, dt);
   }
 
+  // Blocks B, C and D all read the new steering angle: its sine and cosine once.
+  const SinCos steer(steer_rad_);
+
   // 2. Block B at the new steering angle, fed the controller's resolved
   // acceleration and Block A outputs (TRAJ.C calls invdyn(ax, ay, ohm2, dqk, del)).
-  const ThesisInverseDynamicsInput in{control.accel_cmd_body_mps2, control.block_a.omega2_radps,
-                                      control.block_a.yaw_rate_radps, steer_rad_};
-  ThesisInverseDynamicsOutput inv = thesis_inverse_dynamics(robot_, in);
+  const ThesisBlockBSystem system =
+      dynamics_.block_b_system(control.block_a.omega2_radps, control.block_a.yaw_rate_radps, steer);
+  ThesisInverseDynamicsOutput inv = dynamics_.block_b(system, control.accel_cmd_body_mps2);
   if (!inv.solved) throw NumericalFault("thesis loop: the 5x5 system of eq. 3.56 is singular at delta = " +
                                         std::to_string(steer_rad_) + " rad");
   double drive_torque_Nm = inv.drive_torque_Nm;
@@ -92,15 +97,13 @@ StepReport ThesisPlant::advance(const ControlOutput& closed_loop_control, double
     drive_torque_Nm = limiter_.drive_torque_Nm(inv.drive_torque_Nm);
     if (limiter_.period().drive_saturated) {
       // The drive saturates: a + lambda e with Block B's tau_1 = the clamped torque (header).
-      const Vec2 e(std::cos(steer_rad_), robot_.rear_axle_to_cm_m / robot_.wheelbase_m * std::sin(steer_rad_));
-      ThesisInverseDynamicsInput along = in;
-      along.accel_body_mps2 += e;
-      const double tau_per_lambda = thesis_inverse_dynamics(robot_, along).drive_torque_Nm - inv.drive_torque_Nm;
+      const Vec2 e(steer.cos, robot_.rear_axle_to_cm_m / robot_.wheelbase_m * steer.sin);
+      const double tau_per_lambda =
+          dynamics_.block_b(system, control.accel_cmd_body_mps2 + e).drive_torque_Nm - inv.drive_torque_Nm;
       if (!(std::abs(tau_per_lambda) > 0.0) || !std::isfinite(tau_per_lambda))
         throw NumericalFault("thesis loop: drive torque does not move the robot at delta = " + std::to_string(steer_rad_));
-      ThesisInverseDynamicsInput clipped = in;
-      clipped.accel_body_mps2 += ((drive_torque_Nm - inv.drive_torque_Nm) / tau_per_lambda) * e;
-      inv = thesis_inverse_dynamics(robot_, clipped);
+      inv = dynamics_.block_b(system, control.accel_cmd_body_mps2 +
+                                          ((drive_torque_Nm - inv.drive_torque_Nm) / tau_per_lambda) * e);
       if (!inv.solved) throw NumericalFault("thesis loop: the 5x5 system of eq. 3.56 is singular at delta = " +
                                             std::to_string(steer_rad_) + " rad");
     }
@@ -108,8 +111,8 @@ StepReport ThesisPlant::advance(const ControlOutput& closed_loop_control, double
 
   // 3. Block C: returns the commanded acceleration by construction (the
   // clamped drive's acceleration when the drive saturates).
-  const ThesisAccelerations acc = thesis_forward_dynamics(
-      robot_, limiter_.period().drive_saturated ? drive_torque_Nm : inv.drive_torque_Nm, inv.forces, steer_rad_);
+  const ThesisAccelerations acc =
+      dynamics_.block_c(limiter_.period().drive_saturated ? drive_torque_Nm : inv.drive_torque_Nm, inv.forces, steer);
 
   // 4. Wheel rates: Block A's rates plus one Euler step of Block C's.
   const std::array<double, 3> block_a_rates{control.block_a.omega1_radps, control.block_a.omega2_radps,
@@ -118,8 +121,8 @@ StepReport ThesisPlant::advance(const ControlOutput& closed_loop_control, double
 
   // 5. forkin(): yaw rate from the rear wheels, velocity from the front wheel,
   // yaw acceleration from the rear-axle lateral constraint (eq. 3.42).
-  const BodyTwist twist =
-      forward_kinematics_block_d(robot_, wheel_rate_radps_[0], wheel_rate_radps_[1], wheel_rate_radps_[2], steer_rad_);
+  const BodyTwist twist = forward_kinematics_block_d_sincos(robot_, wheel_rate_radps_[0], wheel_rate_radps_[1],
+                                                            wheel_rate_radps_[2], steer);
   yaw_rate_radps_ = twist.yaw_rate_radps;
   const double w = yaw_rate_radps_;
   const double yaw_accel = (acc.accel_body_mps2.y() - robot_.half_track_m() * w * w -
@@ -133,11 +136,12 @@ StepReport ThesisPlant::advance(const ControlOutput& closed_loop_control, double
   const Vec2 loop_velocity = rolling_velocity_body_mps_ + a * dt;
   const Vec2 body_step = loop_velocity * dt + 0.5 * a * dt * dt;
   heading_rad_ += w * dt + 0.5 * yaw_accel * dt * dt;
+  heading_to_world_ = body_to_world(heading_rad_);  // also state()'s, until the next step
   if (options_.position == ThesisPositionIntegration::LiteralBody) {
     body_accumulated_m_ += body_step;
-    position_m_ = body_to_world(heading_rad_) * body_accumulated_m_ + start_position_m_;
+    position_m_ = heading_to_world_ * body_accumulated_m_ + start_position_m_;
   } else {
-    position_m_ += body_to_world(heading_rad_) * body_step;
+    position_m_ += heading_to_world_ * body_step;
   }
 
   if (!position_m_.allFinite() || !std::isfinite(heading_rad_) || !rolling_velocity_body_mps_.allFinite())
