@@ -8,5 +8,5 @@ add_library(trike_bullet
 )
 trike_package_library(trike_bullet bullet)
 target_link_libraries(trike_bullet
-  PUBLIC trike_model trike_geometry trike_controller PkgConfig::BULLET nlohmann_json::nlohmann_json
+  PUBLIC trike_model trike_geometry PkgConfig::BULLET nlohmann_json::nlohmann_json
   PRIVATE $<BUILD_INTERFACE:trike_warnings>)

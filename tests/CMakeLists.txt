@@ -22,7 +22,16 @@ trike_add_test(reference_dynamics_test SOURCES reference_dynamics_test.cpp LIBS 
 trike_add_test(feasible_accel_test SOURCES feasible_accel_test.cpp LIBS trike_model)
 trike_add_test(exact_plant_test SOURCES exact_plant_test.cpp LIBS trike_controller)
 trike_add_test(scene_test SOURCES scene_test.cpp LIBS trike_scene trike_recording)
-trike_add_test(runner_test SOURCES runner_test.cpp LIBS trike_runner trike_recording)
+trike_add_test(runner_test SOURCES runner_test.cpp LIBS trike_recording trike_runner)
+# Every registered plant through one contract (advances, finite, typed
+# outputs, bit-identical after reset, its scene table read back).
+trike_add_test(plant_contract_test SOURCES plant_contract_test.cpp LIBS trike_recording trike_runner trike_scene)
+
+# The layering (ARCHITECTURE.md): no include runs from a lower layer to a
+# higher one; the checker first proves itself on planted trees.
+find_package(Python3 COMPONENTS Interpreter QUIET)
+add_test(NAME layering_check
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_layers.py --self-test --root ${PROJECT_SOURCE_DIR})
 
 # The installed package consumed by tests/downstream (a separate CMake
 # project): cmake --install into a temporary prefix, find_package(trike
@@ -51,14 +60,14 @@ if(NOT (TRIKE_WITH_BULLET AND TRIKE_WITH_RENDER))
 endif()
 
 trike_add_test(geometry_test SOURCES geometry_test.cpp LIBS trike_geometry PkgConfig::BULLET)
-trike_add_test(bullet_test SOURCES bullet_test.cpp LIBS trike_bullet)
-trike_add_test(bullet_ray_test SOURCES bullet_ray_test.cpp LIBS trike_bullet)
+trike_add_test(bullet_test SOURCES bullet_test.cpp LIBS trike_bullet trike_runner)
+trike_add_test(bullet_ray_test SOURCES bullet_ray_test.cpp LIBS trike_bullet trike_runner)
 trike_add_test(bullet_shapes_test SOURCES bullet_shapes_test.cpp LIBS trike_bullet)
-trike_add_test(bullet_block_b_test SOURCES bullet_block_b_test.cpp LIBS trike_bullet)
-trike_add_test(bullet_replay_test SOURCES bullet_replay_test.cpp LIBS trike_runner trike_scene)
+trike_add_test(bullet_block_b_test SOURCES bullet_block_b_test.cpp LIBS trike_bullet trike_runner)
+trike_add_test(bullet_replay_test SOURCES bullet_replay_test.cpp LIBS trike_recording trike_runner trike_scene)
 trike_add_test(render_test SOURCES render_test.cpp LIBS trike_render nlohmann_json::nlohmann_json)
 trike_add_test(actuator_limits_test SOURCES actuator_limits_test.cpp LIBS trike_runner trike_scene trike_recording)
-trike_add_test(cli_test SOURCES cli_test.cpp LIBS trike_runner)
+trike_add_test(cli_test SOURCES cli_test.cpp LIBS trike_recording trike_runner)
 target_compile_definitions(cli_test PRIVATE TRIKE_EXECUTABLE="$<TARGET_FILE:trike>")
 add_dependencies(cli_test trike)
 trike_add_test(bullet_compare_test SOURCES bullet_compare_test.cpp LIBS nlohmann_json::nlohmann_json)
@@ -72,9 +81,9 @@ add_dependencies(bad_input_test trike)
 trike_add_test(output_safety_test SOURCES output_safety_test.cpp)
 target_compile_definitions(output_safety_test PRIVATE TRIKE_EXECUTABLE="$<TARGET_FILE:trike>")
 add_dependencies(output_safety_test trike)
-trike_add_test(numerical_fault_test SOURCES numerical_fault_test.cpp LIBS trike_runner trike_recording)
-trike_add_test(thesis_scenes_test SOURCES thesis_scenes_test.cpp LIBS trike_runner trike_scene)
-trike_add_test(export_test SOURCES export_test.cpp LIBS trike_export trike_bullet trike_scene)
+trike_add_test(numerical_fault_test SOURCES numerical_fault_test.cpp LIBS trike_recording trike_runner)
+trike_add_test(thesis_scenes_test SOURCES thesis_scenes_test.cpp LIBS trike_recording trike_runner trike_scene)
+trike_add_test(export_test SOURCES export_test.cpp LIBS trike_export trike_bullet trike_runner trike_scene)
 
 # Every scene exported by the binary and read by an independent reader:
 # check_urdf (Debian's liburdfdom-tools) for the URDF, MuJoCo for the MJCF

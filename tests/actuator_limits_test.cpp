@@ -159,7 +159,7 @@ TEST(ForceSaturation, RescaledCommandFitsTheDriveLimitOnBothLaws) {
         EXPECT_LE(std::abs(out.block_b.drive_torque_Nm), scene.actuator_limits.max_drive_torque_Nm * (1 + 1e-9))
             << "law " << static_cast<int>(law) << " period " << k;
       }
-      plant->advance(out, scene.control_period_s);
+      plant->advance(out.actuation, scene.control_period_s);  // the exact plant needs no resolved command
     }
     EXPECT_GT(scaled, 10) << "law " << static_cast<int>(law);
   }

@@ -18,7 +18,7 @@
 //               zero, so its impulse response is non-negative with unit area
 //               and its rate never exceeds the reference's, up to the
 //               coupling of delta with the rolling motion;
-//   steer torque: the realistic servo's torque (controller/steering_servo.hpp)
+//   steer torque: the realistic servo's torque (model/steering_servo.hpp)
 //               tau_s = k_s (delta_r - delta) - b_s delta-dot is clamped to
 //               +-max_steer_torque_Nm before it acts on J_w1. The ideal servo
 //               is a kinematic constraint (the thesis's J_w1 = 0, Fig. 5.1a)
@@ -63,6 +63,8 @@ class ActuatorLimiter {
   explicit ActuatorLimiter(const ActuatorLimits& limits = {}) : limits_(limits) {}
 
   const ActuatorLimits& limits() const { return limits_; }
+  // Forget the past (a plant's reset()): the rate limit starts again from the plant's angle.
+  void reset() { *this = ActuatorLimiter(limits_); }
 
   // Start of a control period: forget the last period's record.
   void begin_period() { period_ = ActuatorPeriod{}; }

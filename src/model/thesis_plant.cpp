@@ -3,8 +3,8 @@
 #include <cmath>
 #include <string>
 
-#include "model/kinematics.hpp"
 #include "model/angle.hpp"
+#include "model/kinematics.hpp"
 #include "model/numerical_fault.hpp"
 #include "model/thesis_dynamics.hpp"
 
@@ -16,12 +16,27 @@ ThesisPlant::ThesisPlant(const TricycleParams& robot, const SteeringServoParams&
       servo_(servo),
       options_(options),
       start_position_m_(start_position_m),
+      start_heading_rad_(start_heading_rad),
       position_m_(start_position_m),
       body_accumulated_m_(Vec2::Zero()),
       heading_rad_(start_heading_rad),
       heading_to_world_(body_to_world(start_heading_rad)),
       rolling_velocity_body_mps_(Vec2::Zero()),
       dynamics_(robot) {}
+
+void ThesisPlant::reset() {
+  position_m_ = start_position_m_;
+  body_accumulated_m_ = Vec2::Zero();
+  heading_rad_ = start_heading_rad_;
+  heading_to_world_ = body_to_world(start_heading_rad_);
+  rolling_velocity_body_mps_ = Vec2::Zero();
+  yaw_rate_radps_ = 0.0;
+  steer_rad_ = 0.0;
+  steer_rate_radps_ = 0.0;
+  wheel_rate_radps_ = {0.0, 0.0, 0.0};
+  last_accel_body_mps2_ = Vec2::Zero();
+  limiter_.reset();
+}
 
 PlanarState ThesisPlant::state() const {
   PlanarState s;
@@ -35,10 +50,9 @@ PlanarState ThesisPlant::state() const {
   return s;
 }
 
-ControlOutput ThesisPlant::open_loop_control(const Actuation& actuation, double steer_before_rad, double dt) const {
-  ControlOutput u;
-  u.open_loop = true;
-  u.actuation = actuation;
+ResolvedCommand ThesisPlant::open_loop_command(const Actuation& actuation, double steer_before_rad,
+                                               double dt) const {
+  ResolvedCommand u;
   const Vec2 loop_velocity = rolling_velocity_body_mps_ + last_accel_body_mps2_ * dt;
   u.block_a = inverse_kinematics(robot_, loop_velocity);
   const double b = robot_.wheelbase_m, c = robot_.rear_axle_to_cm_m;
@@ -55,14 +69,15 @@ ControlOutput ThesisPlant::open_loop_control(const Actuation& actuation, double 
   const double tau_at_a0 = torque_for(a0), tau_per_u_dot = torque_for(a0 + e) - tau_at_a0;
   if (!(std::abs(tau_per_u_dot) > 0.0) || !std::isfinite(tau_per_u_dot))
     throw NumericalFault("thesis loop (open loop): drive torque does not move the robot at delta = " + std::to_string(d));
-  u.accel_cmd_body_mps2 = a0 + ((actuation.drive_torque_Nm - tau_at_a0) / tau_per_u_dot) * e;
+  u.accel_body_mps2 = a0 + ((actuation.drive_torque_Nm - tau_at_a0) / tau_per_u_dot) * e;
   return u;
 }
 
-StepReport ThesisPlant::advance(const ControlOutput& closed_loop_control, double dt) {
+StepReport ThesisPlant::do_advance(const Actuation& actuation, double dt,
+                                   const std::optional<ResolvedCommand>& resolved) {
   // 1. Steering servo, TRAJ.C's update order and integration.
   limiter_.begin_period();
-  const double steer_cmd = limiter_.steer_reference_rad(closed_loop_control.actuation.steer_cmd_rad, steer_rad_, dt);
+  const double steer_cmd = limiter_.steer_reference_rad(actuation.steer_cmd_rad, steer_rad_, dt);
   const double steer_before = steer_rad_;
   if (servo_.mode == SteeringMode::Ideal) {
     steer_rate_radps_ = (steer_cmd - steer_rad_) / dt;  // recorded only; the loop has J_w1 = 0
@@ -75,12 +90,9 @@ StepReport ThesisPlant::advance(const ControlOutput& closed_loop_control, double
     steer_rad_ += steer_rate_radps_ * dt + 0.5 * steer_accel * dt * dt;
   }
 
-  ControlOutput control = closed_loop_control;
-  if (control.open_loop) {
-    Actuation scheduled = control.actuation;
-    scheduled.drive_torque_Nm = limiter_.drive_torque_Nm(scheduled.drive_torque_Nm);
-    control = open_loop_control(scheduled, steer_before, dt);
-  }
+  Actuation scheduled = actuation;
+  if (!resolved) scheduled.drive_torque_Nm = limiter_.drive_torque_Nm(scheduled.drive_torque_Nm);
+  const ResolvedCommand control = resolved ? *resolved : open_loop_command(scheduled, steer_before, dt);
 
   // Blocks B, C and D all read the new steering angle: its sine and cosine once.
   const SinCos steer(steer_rad_);
@@ -89,20 +101,20 @@ StepReport ThesisPlant::advance(const ControlOutput& closed_loop_control, double
   // acceleration and Block A outputs (TRAJ.C calls invdyn(ax, ay, ohm2, dqk, del)).
   const ThesisBlockBSystem system =
       dynamics_.block_b_system(control.block_a.omega2_radps, control.block_a.yaw_rate_radps, steer);
-  ThesisInverseDynamicsOutput inv = dynamics_.block_b(system, control.accel_cmd_body_mps2);
+  ThesisInverseDynamicsOutput inv = dynamics_.block_b(system, control.accel_body_mps2);
   if (!inv.solved) throw NumericalFault("thesis loop: the 5x5 system of eq. 3.56 is singular at delta = " +
                                         std::to_string(steer_rad_) + " rad");
   double drive_torque_Nm = inv.drive_torque_Nm;
-  if (!control.open_loop) {
+  if (resolved) {
     drive_torque_Nm = limiter_.drive_torque_Nm(inv.drive_torque_Nm);
     if (limiter_.period().drive_saturated) {
       // The drive saturates: a + lambda e with Block B's tau_1 = the clamped torque (header).
       const Vec2 e(steer.cos, robot_.rear_axle_to_cm_m / robot_.wheelbase_m * steer.sin);
       const double tau_per_lambda =
-          dynamics_.block_b(system, control.accel_cmd_body_mps2 + e).drive_torque_Nm - inv.drive_torque_Nm;
+          dynamics_.block_b(system, control.accel_body_mps2 + e).drive_torque_Nm - inv.drive_torque_Nm;
       if (!(std::abs(tau_per_lambda) > 0.0) || !std::isfinite(tau_per_lambda))
         throw NumericalFault("thesis loop: drive torque does not move the robot at delta = " + std::to_string(steer_rad_));
-      inv = dynamics_.block_b(system, control.accel_cmd_body_mps2 +
+      inv = dynamics_.block_b(system, control.accel_body_mps2 +
                                           ((drive_torque_Nm - inv.drive_torque_Nm) / tau_per_lambda) * e);
       if (!inv.solved) throw NumericalFault("thesis loop: the 5x5 system of eq. 3.56 is singular at delta = " +
                                             std::to_string(steer_rad_) + " rad");
@@ -151,7 +163,7 @@ StepReport ThesisPlant::advance(const ControlOutput& closed_loop_control, double
   report.applied_drive_torque_Nm = limiter_.period().drive_saturated ? drive_torque_Nm : inv.drive_torque_Nm;
   report.forces = inv.forces;
   report.actuators = limiter_.period();
-  if (control.open_loop) report.actuators.drive_torque_Nm = report.applied_drive_torque_Nm;
+  if (!resolved) report.actuators.drive_torque_Nm = report.applied_drive_torque_Nm;
   return report;
 }
 

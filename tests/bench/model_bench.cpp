@@ -6,6 +6,7 @@
 #include <memory>
 #include "controller/thesis_controller.hpp"
 #include "model/thesis_plant.hpp"
+#include "../controller_drive.hpp"
 
 #include <cmath>
 
@@ -31,7 +32,7 @@ void BM_ExactPlantAdvance(benchmark::State& state, SteeringMode mode) {
   ExactPlant plant(TricycleParams{}, servo, ExactPlantOptions{}, Vec2(0.0, 0.0), 0.0);
   double t = 0.0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(plant.advance(command(t), 0.01));
+    benchmark::DoNotOptimize(advance_with(plant, command(t), 0.01));
     t += 0.01;
     if (t > 50.0) {  // keep the speed bounded over long benchmark runs
       state.PauseTiming();
@@ -116,7 +117,7 @@ void BM_ThesisLoopStep(benchmark::State& state) {
   int step = 0;
   for (auto _ : state) {
     const ControlOutput u = controller.update(plant->state(), no_obstacles);
-    benchmark::DoNotOptimize(plant->advance(u, 0.01));
+    benchmark::DoNotOptimize(advance_with(*plant, u, 0.01));
     if (++step == kThesisLoopRestartPeriods) {
       state.PauseTiming();
       plant = std::make_unique<ThesisPlant>(setup.robot, setup.servo, ThesisLoopOptions{}, Vec2(1.0, 1.0), 0.0);
@@ -141,7 +142,7 @@ double gap_to_trike_after_30s_m(Start start, Period period) {
   Loop loop;
   start(loop);
   for (int k = 0; k < 3000; ++k) {
-    plant.advance(controller.update(plant.state(), {}), 0.01);
+    advance_with(plant, controller.update(plant.state(), {}), 0.01);
     period(&loop);
   }
   return (plant.state().position_m - Vec2(loop.position_m[0], loop.position_m[1])).norm();

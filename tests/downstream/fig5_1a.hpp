@@ -3,7 +3,7 @@
 // values, everything it does not set left at trike's default.
 // fig5_1a_scene_check.cpp loads that file and checks these against it.
 #include <trike/controller/thesis_controller.hpp>
-#include <trike/controller/steering_servo.hpp>
+#include <trike/model/steering_servo.hpp>
 #include <trike/model/tricycle_params.hpp>
 
 namespace fig5_1a {
