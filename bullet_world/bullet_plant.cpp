@@ -117,6 +117,7 @@ BulletPlant::~BulletPlant() { release_world(); }
 void BulletPlant::reset() {
   release_world();
   build_world();
+  limiter_.reset();
 }
 
 nlohmann::json BulletPlant::settings_json() const {
@@ -151,12 +152,14 @@ void BulletPlant::physics_step(const Actuation& actuation, double steer_target_r
     // The error is taken the short way round: delta_r and delta + 2 pi are
     // the same wheel direction (Block A's atan2 jumps at +-pi).
     const double delta = mb.getJointPos(tricycle_link::fork);
-    const double tau_s = servo_.torque_Nm(delta + wrap_to_pi(actuation.steer_cmd_rad - delta), delta,
-                                          mb.getJointVel(tricycle_link::fork), params_.J_w1());
+    const double tau_s = limiter_.steer_torque_Nm(servo_.torque_Nm(delta + wrap_to_pi(actuation.steer_cmd_rad - delta),
+                                                                   delta, mb.getJointVel(tricycle_link::fork),
+                                                                   params_.J_w1()));
     mb.addJointTorque(tricycle_link::fork, tau_s);
   }
   world_->step();
   time_s_ += settings_.physics_step_s;
+  if (steering_motor_) limiter_.record_steer_torque(steering_motor_->getAppliedImpulse(0) / settings_.physics_step_s);
 
   const Eigen::Matrix3d R = tricycle_->frame_rotation();
   const double raw_heading = std::atan2(R(1, 0), R(0, 0));
@@ -191,9 +194,11 @@ StepReport BulletPlant::do_advance(const Actuation& actuation, double dt_s, cons
 
   std::array<Eigen::Vector3d, 3> force_sum_N{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
                                              Eigen::Vector3d::Zero()};
-  const IdealSteerRamp ramp = IdealSteerRamp::toward(previous_steer_cmd_rad_, actuation.steer_cmd_rad);
+  const Actuation applied =
+      limiter_.begin_period(actuation, tricycle_->joint_angle_rad(tricycle_link::fork), dt_s);
+  const IdealSteerRamp ramp = IdealSteerRamp::toward(previous_steer_cmd_rad_, applied.steer_cmd_rad);
   for (int k = 0; k < steps; ++k) {
-    physics_step(actuation, ramp.at_step(k + 1, steps));
+    physics_step(applied, ramp.at_step(k + 1, steps));
     const auto contacts = tricycle_->ground_contacts();
     for (size_t w = 0; w < 3; ++w) force_sum_N[w] += contacts[w].force_N;
   }
@@ -201,7 +206,8 @@ StepReport BulletPlant::do_advance(const Actuation& actuation, double dt_s, cons
   previous_steer_cmd_rad_ = ramp.to_rad;
 
   StepReport report;
-  report.applied_drive_torque_Nm = actuation.drive_torque_Nm;
+  report.applied_drive_torque_Nm = applied.drive_torque_Nm;
+  report.actuators = limiter_.period();
   const PlanarState s = state();
   const Eigen::Matrix2d to_body = body_to_world(s.heading_rad).transpose();
   const Eigen::Matrix2d to_front_wheel = body_to_world(s.heading_rad + s.steer_rad).transpose();

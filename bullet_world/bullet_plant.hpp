@@ -22,6 +22,12 @@
 //              notes); the constructor demands p h <= 1 and throws InputError
 //              otherwise.
 //
+// Actuator limits (model/actuator_limits.hpp): tau_1 is clamped and the
+// steering command rate-limited once per control period; the realistic
+// servo's torque is clamped at every physics step. The actuators' record
+// carries tau_s of the last physics step: the servo's, or the ideal motor's
+// (its constraint impulse over the step).
+//
 // state(): the frame CM (the analytic plants' origin) position and velocity
 // in the plane, heading (continuous, unwrapped), yaw rate, steering angle
 // and rate, wheel joint rates.
@@ -53,6 +59,7 @@
 #include "bullet_world/bullet_settings.hpp"
 #include "bullet_world/bullet_world.hpp"
 #include "bullet_world/tricycle_multibody.hpp"
+#include "model/actuator_limits.hpp"
 #include "model/obstacle.hpp"
 #include "model/plant.hpp"
 #include "model/steering_servo.hpp"
@@ -87,6 +94,7 @@ class BulletPlant : public Plant {
   PlanarState state() const override;
   // A fresh world with the tricycle at rest at the start pose.
   void reset() override;
+  void set_actuator_limits(const ActuatorLimits& limits) { limiter_ = ActuatorLimiter(limits); }
 
   // Every setting the plant runs with, for summary.json "settings".
   nlohmann::json settings_json() const;
@@ -115,6 +123,7 @@ class BulletPlant : public Plant {
   TricycleParams params_;
   SteeringServoParams servo_;
   BulletSettings settings_;
+  ActuatorLimiter limiter_;
   std::unique_ptr<BulletWorld> world_;
   std::unique_ptr<TricycleMultiBody> tricycle_;
   std::unique_ptr<btMultiBodyJointMotor> steering_motor_;  // ideal servo only

@@ -67,6 +67,7 @@ trike_add_test(obstacle_ray_world_test SOURCES obstacle_ray_world_test.cpp LIBS 
 trike_add_test(bullet_block_b_test SOURCES bullet_block_b_test.cpp LIBS trike_bullet trike_runner)
 trike_add_test(bullet_replay_test SOURCES bullet_replay_test.cpp LIBS trike_recording trike_runner trike_scene)
 trike_add_test(render_test SOURCES render_test.cpp LIBS trike_render nlohmann_json::nlohmann_json)
+trike_add_test(actuator_limits_test SOURCES actuator_limits_test.cpp LIBS trike_runner trike_scene trike_recording)
 trike_add_test(cli_test SOURCES cli_test.cpp LIBS trike_recording trike_runner)
 target_compile_definitions(cli_test PRIVATE TRIKE_EXECUTABLE="$<TARGET_FILE:trike>")
 add_dependencies(cli_test trike)

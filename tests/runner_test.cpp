@@ -482,18 +482,20 @@ TEST(TrajectoryCsv, HeaderIsTheSharedFormatThenTheSortedPlantOutputs) {
       "t_s,x_m,y_m,heading_rad,steer_rad,steer_cmd_rad,v_x_mps,v_y_mps,yaw_rate_radps,"
       "omega1_radps,omega2_radps,omega3_radps,drive_torque_Nm,clearance_m,Fx1_N,Fy1_N,Fx2_N,Fy2_N,Fx3_N,Fy3_N,"
       "Gx1_N,Gy1_N,Gx2_N,Gy2_N,Gx3_N,Gy3_N,accel_cmd_x_mps2,accel_cmd_y_mps2,sensed_x_m,sensed_y_m,sensed_range_m,"
-      "accel_feasible_x_mps2,accel_feasible_y_mps2,rolling_speed_mps";
-  // Row a has the energy audit (steer_work_J NaN: left out), row b not.
+      "accel_feasible_x_mps2,accel_feasible_y_mps2,rolling_speed_mps,drive_torque_cmd_Nm,steer_torque_cmd_Nm,"
+      "steer_torque_Nm";
+  // Row a has the energy audit (steer_work_J NaN: left out; its tau_s is the
+  // fixed steer_torque_Nm column, from the actuators' record), row b not.
   RunRecord a, b;
   a.energy = EnergyAudit{3.0, 4.0, 1.0, std::nan("")};
   const std::string csv = trajectory_csv({a, b});
   const std::string header = csv.substr(0, csv.find('\n'));
-  EXPECT_EQ(header, expected_fixed + ",drive_work_J,kinetic_energy_J,steer_torque_Nm");
+  EXPECT_EQ(header, expected_fixed + ",drive_work_J,kinetic_energy_J");
   // Row b has none of them: empty cells, and no NaN anywhere.
   EXPECT_EQ(csv.find("nan"), std::string::npos);
   const std::size_t b_start = csv.find('\n', csv.find('\n') + 1) + 1;
   const std::string row_a = csv.substr(csv.find('\n') + 1, b_start - csv.find('\n') - 2);
-  EXPECT_EQ(row_a.substr(row_a.size() - 6), ",1,3,4");
+  EXPECT_EQ(row_a.substr(row_a.size() - 4), ",1,3");
   const std::string row_b = csv.substr(b_start, csv.size() - b_start - 1);
   EXPECT_EQ(row_b.substr(row_b.size() - 3), ",,,");
 }

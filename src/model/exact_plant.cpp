@@ -52,6 +52,7 @@ void ExactPlant::reset() {
   time_s_ = 0.0;
   drive_work_J_ = 0.0;
   steer_work_J_ = 0.0;
+  limiter_.reset();
 }
 
 void ExactPlant::set_dynamic_state(const ReferenceState& s) { dyn_ = s; }
@@ -86,7 +87,7 @@ void ExactPlant::advance_realistic(double tau1, double steer_cmd, double dt, int
   const double J = robot_.J_w1(), r1 = robot_.front_wheel_radius_m;
   auto f = [&](double, const Vec<8>& y) {
     const ReferenceState s{y(3), y(4), y(5)};
-    const double tau_s = servo_.torque_Nm(steer_cmd, s.steer_rad, s.steer_rate_radps, J);
+    const double tau_s = limiter_.steer_torque_Nm(servo_.torque_Nm(steer_cmd, s.steer_rad, s.steer_rate_radps, J));
     // cos and sin of delta once for both (the values each would compute);
     // theta-dot = sin(delta) / b u is the twist's yaw rate (the same expression).
     const double co = std::cos(s.steer_rad), si = std::sin(s.steer_rad);
@@ -159,12 +160,13 @@ void ExactPlant::advance_ideal(double tau1, double steer_cmd, double dt, int sub
   steer_work_J_ = y(5);
 }
 
-StepReport ExactPlant::do_advance(const Actuation& actuation, double dt_s, const std::optional<ResolvedCommand>&) {
-  const double tau1 = actuation.drive_torque_Nm, raw_steer_cmd = actuation.steer_cmd_rad;
+StepReport ExactPlant::do_advance(const Actuation& commanded, double dt_s, const std::optional<ResolvedCommand>&) {
   if (!(dt_s > 0.0) || !std::isfinite(dt_s)) throw NumericalFault("exact plant: control period must be finite and > 0");
-  if (!std::isfinite(tau1) || !std::isfinite(raw_steer_cmd))
-    throw NumericalFault("exact plant: non-finite actuation (drive torque " + std::to_string(tau1) +
-                         " N m, steering command " + std::to_string(raw_steer_cmd) + " rad)");
+  if (!std::isfinite(commanded.drive_torque_Nm) || !std::isfinite(commanded.steer_cmd_rad))
+    throw NumericalFault("exact plant: non-finite actuation (drive torque " + std::to_string(commanded.drive_torque_Nm) +
+                         " N m, steering command " + std::to_string(commanded.steer_cmd_rad) + " rad)");
+  const Actuation actuation = limiter_.begin_period(commanded, dyn_.steer_rad, dt_s);
+  const double tau1 = actuation.drive_torque_Nm, raw_steer_cmd = actuation.steer_cmd_rad;
   // The steering joint turns the short way to the commanded direction (a
   // servo taking the raw difference would swing the wheel round, ERRATA L10):
   // the realistic servo's set point is the ideal ramp's end.
@@ -178,7 +180,7 @@ StepReport ExactPlant::do_advance(const Actuation& actuation, double dt_s, const
     advance_realistic(tau1, steer_cmd, dt_s, substeps);
     time_s_ += dt_s;
     check_finite("after the period");
-    tau_s_end = servo_.torque_Nm(steer_cmd, dyn_.steer_rad, dyn_.steer_rate_radps, robot_.J_w1());
+    tau_s_end = limiter_.steer_torque_Nm(servo_.torque_Nm(steer_cmd, dyn_.steer_rad, dyn_.steer_rate_radps, robot_.J_w1()));
     end = reference_forward_dynamics(robot_, dynamics_, dyn_, tau1, tau_s_end);
   } else {
     advance_ideal(tau1, steer_cmd, dt_s, substeps);
@@ -186,12 +188,14 @@ StepReport ExactPlant::do_advance(const Actuation& actuation, double dt_s, const
     check_finite("after the period");
     end = reference_forward_dynamics_prescribed_steer(robot_, dynamics_, dyn_, tau1, 0.0);
     tau_s_end = end.steer_torque_Nm;
+    limiter_.record_steer_torque(tau_s_end);
   }
 
   StepReport report;
   report.applied_drive_torque_Nm = tau1;
   report.forces = end.forces;
   report.energy = EnergyAudit{kinetic_energy_J(), tau_s_end, drive_work_J_, steer_work_J_};
+  report.actuators = limiter_.period();
   return report;
 }
 

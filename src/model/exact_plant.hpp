@@ -28,10 +28,16 @@
 // state(): the CM world velocity, yaw rate and wheel rates follow from the
 // generalized speeds through the rolling constraints (reference_twist), so the
 // constraints hold by construction. StepReport: applied tau_1, the reference
-// F, G at the end of the period, and the energy audit (kinetic energy and
-// tau_s at the end of the period, the drive and steering work since the
-// start).
+// F, G at the end of the period, the energy audit (kinetic energy and tau_s
+// at the end of the period, the drive and steering work since the start) and
+// the actuators' record.
+//
+// Actuator limits (model/actuator_limits.hpp): tau_1 is clamped and the
+// steering command rate-limited once per period; the realistic servo's
+// torque is clamped at every RK4 stage, so the work integral is the applied
+// torque's.
 
+#include "model/actuator_limits.hpp"
 #include "model/exact_plant_options.hpp"
 #include "model/plant.hpp"
 #include "model/reference_dynamics.hpp"
@@ -48,6 +54,7 @@ class ExactPlant : public Plant {
   std::string name() const override { return "exact"; }
   PlanarState state() const override;
   void reset() override;  // back to rest at the start pose (also undoes set_dynamic_state)
+  void set_actuator_limits(const ActuatorLimits& limits) { limiter_ = ActuatorLimiter(limits); }
 
   // Start from a moving or steered state instead of rest (tests, replays).
   // With the ideal servo, the steering angle is also the previous command.
@@ -69,6 +76,7 @@ class ExactPlant : public Plant {
   SteeringServoParams servo_;
   ExactPlantOptions options_;
   ReferenceDynamicsOptions dynamics_;
+  ActuatorLimiter limiter_;
   Vec2 start_position_m_;
   double start_heading_rad_;
   Vec2 position_m_;        // CM, world frame

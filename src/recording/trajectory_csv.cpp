@@ -16,7 +16,9 @@ const std::vector<std::string>& trajectory_fixed_columns() {
       "drive_torque_Nm", "clearance_m", "Fx1_N",       "Fy1_N",            "Fx2_N",            "Fy2_N",
       "Fx3_N",        "Fy3_N",        "Gx1_N",         "Gy1_N",            "Gx2_N",            "Gy2_N",
       "Gx3_N",        "Gy3_N",        "accel_cmd_x_mps2", "accel_cmd_y_mps2", "sensed_x_m",     "sensed_y_m",
-      "sensed_range_m", "accel_feasible_x_mps2", "accel_feasible_y_mps2", "rolling_speed_mps"};
+      "sensed_range_m", "accel_feasible_x_mps2", "accel_feasible_y_mps2", "rolling_speed_mps",
+      // Actuators (model/actuator_limits.hpp): what was asked beside drive_torque_Nm (applied), then tau_s.
+      "drive_torque_cmd_Nm", "steer_torque_cmd_Nm", "steer_torque_Nm"};
   return columns;
 }
 
@@ -27,7 +29,6 @@ std::vector<PlantOutputColumn> make_plant_columns() {
   using Value = std::optional<double>;
   std::vector<PlantOutputColumn> c = {
       {"kinetic_energy_J", [](Row r) -> Value { return r.energy ? Value(r.energy->kinetic_energy_J) : std::nullopt; }},
-      {"steer_torque_Nm", [](Row r) -> Value { return r.energy ? Value(r.energy->steer_torque_Nm) : std::nullopt; }},
       {"drive_work_J", [](Row r) -> Value { return r.energy ? Value(r.energy->drive_work_J) : std::nullopt; }},
       {"steer_work_J", [](Row r) -> Value { return r.energy ? Value(r.energy->steer_work_J) : std::nullopt; }},
       {"accel_real_x_mps2",
@@ -153,6 +154,9 @@ void write_trajectory_csv(std::ostream& out, const std::vector<RunRecord>& rows)
       empty_cells(out, 2);
     }
     cell(out, r.rolling_speed_mps);
+    cell(out, r.drive_torque_cmd_Nm);
+    if (r.steer_torque_cmd_Nm) cell(out, *r.steer_torque_cmd_Nm); else empty_cells(out, 1);
+    if (r.steer_torque_Nm) cell(out, *r.steer_torque_Nm); else empty_cells(out, 1);
     for (const PlantOutputColumn* column : plant_columns) {
       if (has_finite(*column, r)) cell(out, *column->value(r)); else empty_cells(out, 1);
     }

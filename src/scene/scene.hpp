@@ -10,6 +10,7 @@
 #include "controller/control_law.hpp"
 #include "controller/impedance.hpp"
 #include "controller/repulsion.hpp"
+#include "model/actuator_limits.hpp"
 #include "model/exact_plant_options.hpp"
 #include "model/obstacle.hpp"
 #include "model/planar_state.hpp"
@@ -59,6 +60,7 @@ struct Scene {
   RepulsionParams repulsion;
   std::vector<Obstacle> obstacles;
   TricycleParams robot;
+  ActuatorLimits actuator_limits;  // robot.max_drive_torque_Nm, max_steer_torque_Nm, max_steer_rate_radps
 
   // Each plant's options, declared beside the plant.
   ThesisLoopOptions thesis;  // [thesis]
