@@ -79,6 +79,9 @@ add_dependencies(batch_test trike)  # its CLI tests run the trike binary
 trike_add_test(bad_input_test SOURCES bad_input_test.cpp LIBS PkgConfig::TOMLPP)
 target_compile_definitions(bad_input_test PRIVATE TRIKE_EXECUTABLE="$<TARGET_FILE:trike>")
 add_dependencies(bad_input_test trike)
+# The cases are listed when the binary is built (gtest_discover_tests), so an
+# edit of the case file rebuilds it and lists them again.
+set_property(SOURCE bad_input_test.cpp APPEND PROPERTY OBJECT_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs.toml)
 trike_add_test(output_safety_test SOURCES output_safety_test.cpp)
 target_compile_definitions(output_safety_test PRIVATE TRIKE_EXECUTABLE="$<TARGET_FILE:trike>")
 add_dependencies(output_safety_test trike)
