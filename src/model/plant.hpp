@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 
+#include "model/actuator_limits.hpp"
 #include "model/kinematics.hpp"
 #include "model/planar_state.hpp"
 
@@ -54,6 +55,7 @@ struct StepReport {
   std::optional<WheelForces> forces;      // the plant's own F/G, when it models them
   std::optional<ContactOutputs> contact;  // contact forces and slip, when it simulates contact
   std::optional<EnergyAudit> energy;      // energy balance, when it integrates one
+  ActuatorPeriod actuators;               // commanded and applied tau_1, tau_s; saturation (model/actuator_limits.hpp)
 };
 
 class Plant {

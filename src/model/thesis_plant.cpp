@@ -35,6 +35,7 @@ void ThesisPlant::reset() {
   steer_rate_radps_ = 0.0;
   wheel_rate_radps_ = {0.0, 0.0, 0.0};
   last_accel_body_mps2_ = Vec2::Zero();
+  limiter_.reset();
 }
 
 PlanarState ThesisPlant::state() const {
@@ -75,33 +76,55 @@ ResolvedCommand ThesisPlant::open_loop_command(const Actuation& actuation, doubl
 StepReport ThesisPlant::do_advance(const Actuation& actuation, double dt,
                                    const std::optional<ResolvedCommand>& resolved) {
   // 1. Steering servo, TRAJ.C's update order and integration.
-  const double steer_cmd = actuation.steer_cmd_rad;
+  limiter_.begin_period();
+  const double steer_cmd = limiter_.steer_reference_rad(actuation.steer_cmd_rad, steer_rad_, dt);
   const double steer_before = steer_rad_;
   if (servo_.mode == SteeringMode::Ideal) {
     steer_rate_radps_ = (steer_cmd - steer_rad_) / dt;  // recorded only; the loop has J_w1 = 0
     steer_rad_ = steer_cmd;
+    limiter_.record_steer_torque(0.0);
   } else {
     const double J = robot_.J_w1();
-    const double steer_accel = servo_.torque_Nm(steer_cmd, steer_rad_, steer_rate_radps_, J) / J;
+    const double steer_accel = limiter_.steer_torque_Nm(servo_.torque_Nm(steer_cmd, steer_rad_, steer_rate_radps_, J)) / J;
     steer_rate_radps_ += steer_accel * dt;
     steer_rad_ += steer_rate_radps_ * dt + 0.5 * steer_accel * dt * dt;
   }
 
-  const ResolvedCommand control = resolved ? *resolved : open_loop_command(actuation, steer_before, dt);
+  Actuation scheduled = actuation;
+  if (!resolved) scheduled.drive_torque_Nm = limiter_.drive_torque_Nm(scheduled.drive_torque_Nm);
+  const ResolvedCommand control = resolved ? *resolved : open_loop_command(scheduled, steer_before, dt);
 
   // Blocks B, C and D all read the new steering angle: its sine and cosine once.
   const SinCos steer(steer_rad_);
 
   // 2. Block B at the new steering angle, fed the controller's resolved
   // acceleration and Block A outputs (TRAJ.C calls invdyn(ax, ay, ohm2, dqk, del)).
-  const ThesisInverseDynamicsOutput inv =
-      dynamics_.block_b(dynamics_.block_b_system(control.block_a.omega2_radps, control.block_a.yaw_rate_radps, steer),
-                        control.accel_body_mps2);
+  const ThesisBlockBSystem system =
+      dynamics_.block_b_system(control.block_a.omega2_radps, control.block_a.yaw_rate_radps, steer);
+  ThesisInverseDynamicsOutput inv = dynamics_.block_b(system, control.accel_body_mps2);
   if (!inv.solved) throw NumericalFault("thesis loop: the 5x5 system of eq. 3.56 is singular at delta = " +
                                         std::to_string(steer_rad_) + " rad");
+  double drive_torque_Nm = inv.drive_torque_Nm;
+  if (resolved) {
+    drive_torque_Nm = limiter_.drive_torque_Nm(inv.drive_torque_Nm);
+    if (limiter_.period().drive_saturated) {
+      // The drive saturates: a + lambda e with Block B's tau_1 = the clamped torque (header).
+      const Vec2 e(steer.cos, robot_.rear_axle_to_cm_m / robot_.wheelbase_m * steer.sin);
+      const double tau_per_lambda =
+          dynamics_.block_b(system, control.accel_body_mps2 + e).drive_torque_Nm - inv.drive_torque_Nm;
+      if (!(std::abs(tau_per_lambda) > 0.0) || !std::isfinite(tau_per_lambda))
+        throw NumericalFault("thesis loop: drive torque does not move the robot at delta = " + std::to_string(steer_rad_));
+      inv = dynamics_.block_b(system, control.accel_body_mps2 +
+                                          ((drive_torque_Nm - inv.drive_torque_Nm) / tau_per_lambda) * e);
+      if (!inv.solved) throw NumericalFault("thesis loop: the 5x5 system of eq. 3.56 is singular at delta = " +
+                                            std::to_string(steer_rad_) + " rad");
+    }
+  }
 
-  // 3. Block C: returns the commanded acceleration by construction.
-  const ThesisAccelerations acc = dynamics_.block_c(inv.drive_torque_Nm, inv.forces, steer);
+  // 3. Block C: returns the commanded acceleration by construction (the
+  // clamped drive's acceleration when the drive saturates).
+  const ThesisAccelerations acc =
+      dynamics_.block_c(limiter_.period().drive_saturated ? drive_torque_Nm : inv.drive_torque_Nm, inv.forces, steer);
 
   // 4. Wheel rates: Block A's rates plus one Euler step of Block C's.
   const std::array<double, 3> block_a_rates{control.block_a.omega1_radps, control.block_a.omega2_radps,
@@ -137,8 +160,10 @@ StepReport ThesisPlant::do_advance(const Actuation& actuation, double dt,
     throw NumericalFault("thesis loop: non-finite state");
 
   StepReport report;
-  report.applied_drive_torque_Nm = inv.drive_torque_Nm;
+  report.applied_drive_torque_Nm = limiter_.period().drive_saturated ? drive_torque_Nm : inv.drive_torque_Nm;
   report.forces = inv.forces;
+  report.actuators = limiter_.period();
+  if (!resolved) report.actuators.drive_torque_Nm = report.applied_drive_torque_Nm;
   return report;
 }
 

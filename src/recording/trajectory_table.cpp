@@ -58,6 +58,9 @@ TrajectoryTable trajectory_table(const std::vector<RunRecord>& rows) {
       skip(2);
     }
     put(r.rolling_speed_mps);
+    put(r.drive_torque_cmd_Nm);
+    if (r.steer_torque_cmd_Nm) put(*r.steer_torque_cmd_Nm); else skip(1);
+    if (r.steer_torque_Nm) put(*r.steer_torque_Nm); else skip(1);
     // The plant-output columns of trajectory_columns(), in the same name order.
     std::size_t e = fixed;
     for (const PlantOutputColumn& column : trajectory_plant_columns()) {

@@ -22,7 +22,9 @@ PlantDescriptor thesis_descriptor() {
   PlantDescriptor d;
   d.name = "thesis";
   d.make = [](const Scene& s) -> std::unique_ptr<Plant> {
-    return std::make_unique<ThesisPlant>(s.robot, s.steering, s.thesis, s.start_position_m, start_heading_rad(s));
+    auto plant = std::make_unique<ThesisPlant>(s.robot, s.steering, s.thesis, s.start_position_m, start_heading_rad(s));
+    plant->set_actuator_limits(s.actuator_limits);  // every plant applies them (model/actuator_limits.hpp)
+    return plant;
   };
   d.settings_json = [](const Scene& s) {
     return nlohmann::json{{"position_integration",
@@ -46,8 +48,10 @@ PlantDescriptor exact_descriptor() {
   PlantDescriptor d;
   d.name = "exact";
   d.make = [](const Scene& s) -> std::unique_ptr<Plant> {
-    return std::make_unique<ExactPlant>(s.robot, s.steering, s.exact, s.start_position_m, start_heading_rad(s),
-                                        exact_dynamics(s));
+    auto plant = std::make_unique<ExactPlant>(s.robot, s.steering, s.exact, s.start_position_m, start_heading_rad(s),
+                                              exact_dynamics(s));
+    plant->set_actuator_limits(s.actuator_limits);
+    return plant;
   };
   d.settings_json = [](const Scene& s) {
     const ReferenceDynamicsOptions dyn = exact_dynamics(s);  // what make builds with
@@ -69,7 +73,11 @@ PlantDescriptor bullet_descriptor() {
   PlantDescriptor d;
   d.name = "bullet";
 #if TRIKE_HAVE_BULLET
-  d.make = [](const Scene& s) -> std::unique_ptr<Plant> { return std::make_unique<BulletPlant>(bullet_plant_setup(s)); };
+  d.make = [](const Scene& s) -> std::unique_ptr<Plant> {
+    auto plant = std::make_unique<BulletPlant>(bullet_plant_setup(s));
+    plant->set_actuator_limits(s.actuator_limits);
+    return plant;
+  };
 #endif
   d.settings_json = [](const Scene& s) {
     nlohmann::json j = {{"physics_step_s", s.bullet.physics_step_s},
