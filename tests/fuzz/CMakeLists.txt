@@ -4,7 +4,8 @@
 # -fsanitize=fuzzer-no-link,address,undefined (top-level CMakeLists.txt) so
 # that libFuzzer sees coverage inside the parsers. Run by tools/fuzz.sh.
 # Each harness compiles only the sources of the parser it drives (none of
-# the dynamics, Bullet or the renderer's GL code), which keeps CI's fuzz build short.
+# the dynamics, Bullet or the renderer's GL code; the planar geometry the
+# scene checks use is linked), which keeps CI's fuzz build short.
 
 set(src ${PROJECT_SOURCE_DIR}/src)
 function(trike_add_fuzzer name)
@@ -19,12 +20,13 @@ endfunction()
 
 trike_add_fuzzer(scene_fuzzer
   SOURCES ${src}/scene/scene_loader.cpp ${src}/model/tricycle_params.cpp
-  LIBS PkgConfig::TOMLPP)
+  LIBS trike_geometry PkgConfig::TOMLPP)
 trike_add_fuzzer(command_fuzzer SOURCES ${src}/runner/command_file.cpp)
+# A sweep's runs are planned as scene.toml text, which names each plant's
+# table through the plant registry: this one links the libraries.
 trike_add_fuzzer(sweep_fuzzer
-  SOURCES ${src}/batch/batch_plan.cpp ${src}/batch/random_obstacles.cpp ${src}/scene/scene_loader.cpp
-          ${src}/model/tricycle_params.cpp ${src}/recording/scene_toml.cpp ${src}/recording/text_format.cpp
-  LIBS PkgConfig::TOMLPP)
+  SOURCES ${src}/batch/batch_plan.cpp ${src}/batch/random_obstacles.cpp
+  LIBS trike_recording trike_scene PkgConfig::TOMLPP)
 trike_add_fuzzer(render_fuzzer
   SOURCES ${src}/render/run_data.cpp ${src}/scene/scene_loader.cpp ${src}/model/tricycle_params.cpp
-  LIBS PkgConfig::TOMLPP nlohmann_json::nlohmann_json)
+  LIBS trike_geometry PkgConfig::TOMLPP nlohmann_json::nlohmann_json)
