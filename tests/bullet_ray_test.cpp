@@ -14,6 +14,8 @@
 #include "runner/plant_registry.hpp"
 #include "scene/scene.hpp"
 #include "bullet_world/range_ring.hpp"
+#include "runner/command_file.hpp"
+#include "runner/runner.hpp"
 #include "scene/input_error.hpp"
 
 namespace trike {
@@ -238,6 +240,130 @@ TEST(BulletRayCaster, ExactCasterAgreesWithBulletOverRandomRays) {
   // Same GJK tolerance as above.
   EXPECT_LT(max_error_m, 1e-3);
   RecordProperty("max_distance_difference_m", std::to_string(max_error_m));
+}
+
+// A plant that holds the CM at one pose whatever it is told, so that the
+// sensing error of a run is that of one known geometry.
+class HeldPlant : public Plant {
+ public:
+  HeldPlant(Vec2 position_m, double heading_rad) {
+    state_.position_m = position_m;
+    state_.heading_rad = heading_rad;
+  }
+  std::string name() const override { return "held"; }
+  PlanarState state() const override { return state_; }
+  void reset() override {}
+
+ private:
+  StepReport do_advance(const Actuation&, double, const std::optional<ResolvedCommand>&) override { return {}; }
+  PlanarState state_;
+};
+
+// One circle of radius R at distance D ahead of the CM, the 24-ray ring's
+// rays 15 deg apart, the robot still for 0.05 s (6 rows).
+RunSummary held_raycast_run(double heading_rad, SensorKind kind = SensorKind::Raycast) {
+  Scene scene;
+  scene.name = "held";
+  scene.control_period_s = 0.01;
+  scene.start_position_m = Vec2(0.0, 0.0);
+  scene.goal_position_m = Vec2(0.0, -10.0);  // far: the run ends with its schedule
+  scene.obstacles = {Obstacle{Vec2(3.0, 0.0), 1.0, 0.5}};
+  scene.sensor.kind = kind;
+  HeldPlant plant(scene.start_position_m, heading_rad);
+  std::unique_ptr<ObstacleSensor> sensor = make_sensor(scene);
+  const RunResult r =
+      run_open_loop(scene, plant, *sensor, CommandSchedule({CommandRow{0.0, {}}, CommandRow{0.05, {}}}));
+  EXPECT_EQ(r.summary.outcome, Outcome::Timeout);
+  EXPECT_EQ(r.rows.size(), 6u);
+  return r.summary;
+}
+
+TEST(SensedPointError, AngularDiscretisationOfTheRingOnACircleByHand) {
+  constexpr double D = 3.0, R = 1.0;
+  const double step_rad = 2.0 * std::numbers::pi / 24;  // 15 deg
+  // Heading 7.5 deg: the true nearest point B = (D - R, 0) lies halfway
+  // between two rays, at alpha = +-7.5 deg from the line to the centre. A ray
+  // at alpha meets the circle at t = D cos(alpha) - sqrt(R^2 - D^2 sin^2(alpha)),
+  // so the ring's nearest hit is P = t (cos alpha, sin alpha), and the error
+  // is |P - B| = 0.27061 m here (t = 2.05419 m, P = (2.03662, 0.26812)).
+  const double alpha = step_rad / 2.0;
+  const double t = D * std::cos(alpha) - std::sqrt(R * R - D * D * std::sin(alpha) * std::sin(alpha));
+  const double by_hand_m = (t * Vec2(std::cos(alpha), std::sin(alpha)) - Vec2(D - R, 0.0)).norm();
+  EXPECT_NEAR(by_hand_m, 0.27061, 1e-5);
+
+  const RunSummary s = held_raycast_run(alpha);
+  // Every row sees the same geometry: RMS = max = the hand-worked error. The
+  // ring casts through Bullet, whose convex cylinder cast stops within GJK's
+  // tolerance (1e-3 m, as obstacle_ray_world_test holds it to the oracle);
+  // along a ray at 7.5 deg that moves P by at most that much.
+  EXPECT_EQ(s.sensed_point_pairs, 6);
+  EXPECT_EQ(s.sensed_point_missed, 0);
+  ASSERT_TRUE(s.sensed_point_error_rms_m && s.sensed_point_error_max_m);
+  EXPECT_NEAR(*s.sensed_point_error_max_m, by_hand_m, 1e-3);
+  EXPECT_NEAR(*s.sensed_point_error_rms_m, by_hand_m, 1e-3);
+  // The range error is t - (D - R) = 0.05419 m.
+  ASSERT_TRUE(s.sensed_range_error_rms_m && s.sensed_range_error_max_m);
+  EXPECT_NEAR(*s.sensed_range_error_max_m, t - (D - R), 1e-3);
+  EXPECT_NEAR(*s.sensed_range_error_rms_m, t - (D - R), 1e-3);
+
+  // Heading 0: a ray points at the centre and hits B itself; only the cast's
+  // own tolerance remains.
+  const RunSummary aligned = held_raycast_run(0.0);
+  ASSERT_TRUE(aligned.sensed_point_error_max_m);
+  EXPECT_LT(*aligned.sensed_point_error_max_m, 1e-3);
+}
+
+TEST(SensedPointError, ATieOfNearestPointsIsBrokenTowardTheRingsHit) {
+  // The U of scenes/worlds/u_trap.toml, its arm tips the faces x = 4,
+  // 1.5 <= |y| <= 1.9. From the CM at (1, 0) the nearest points (4, +-1.5)
+  // are a tie. The 30 deg ray meets the tip face at y = 3 tan 30 = 1.73205
+  // (range 3 / cos 30 = 3.46410); the -30 deg ray's hit is as far, and the
+  // ring keeps the first (k = 2, +30 deg). Against (4, 1.5) the error is
+  // 3 tan 30 - 1.5 = 0.23205 m; against the other tip it would be 3.2 m.
+  Scene scene;
+  scene.control_period_s = 0.01;
+  scene.goal_position_m = Vec2(10.0, 0.0);
+  Obstacle u;
+  u.shape = ObstacleKind::Polygon;
+  u.vertices_m = {{4.0, -1.9}, {7.4, -1.9}, {7.4, 1.9}, {4.0, 1.9}, {4.0, 1.5}, {7.0, 1.5}, {7.0, -1.5}, {4.0, -1.5}};
+  scene.obstacles = {u};
+  scene.sensor.kind = SensorKind::Raycast;
+  HeldPlant plant(Vec2(1.0, 0.0), 0.0);
+  std::unique_ptr<ObstacleSensor> sensor = make_sensor(scene);
+  const RunResult r =
+      run_open_loop(scene, plant, *sensor, CommandSchedule({CommandRow{0.0, {}}, CommandRow{0.05, {}}}));
+  const double by_hand_m = 3.0 * std::tan(std::numbers::pi / 6) - 1.5;
+  // Bullet's cast against the extruded outline's triangles: the 1e-3 m
+  // bound used above (obstacle_ray_world_test holds meshes to less).
+  ASSERT_TRUE(r.summary.sensed_point_error_max_m && r.summary.sensed_range_error_max_m);
+  EXPECT_EQ(r.summary.sensed_point_pairs, 6);
+  EXPECT_NEAR(*r.summary.sensed_point_error_max_m, by_hand_m, 1e-3);
+  EXPECT_NEAR(*r.summary.sensed_point_error_rms_m, by_hand_m, 1e-3);
+  EXPECT_NEAR(*r.summary.sensed_range_error_max_m, 3.0 / std::cos(std::numbers::pi / 6) - std::hypot(3.0, 1.5), 1e-3);
+}
+
+TEST(SensedPointError, NotMeasuredWithTheExactSensor) {
+  const RunSummary s = held_raycast_run(0.1, SensorKind::Exact);
+  EXPECT_FALSE(s.sensed_point_error_rms_m);
+  EXPECT_FALSE(s.sensed_point_error_max_m);
+  EXPECT_EQ(s.sensed_point_pairs, 0);
+}
+
+TEST(SensedPointError, AnObstacleTheRingMissesIsCountedNotCompared) {
+  // A thin circle (R = 0.1 m at D = 3 m subtends +-1.9 deg) between two rays
+  // 7.5 deg away: the exact sensor sees it, no ray does.
+  Scene scene;
+  scene.control_period_s = 0.01;
+  scene.goal_position_m = Vec2(0.0, -10.0);
+  scene.obstacles = {Obstacle{Vec2(3.0, 0.0), 0.1, 0.5}};
+  scene.sensor.kind = SensorKind::Raycast;
+  HeldPlant plant(Vec2(0.0, 0.0), std::numbers::pi / 24);
+  std::unique_ptr<ObstacleSensor> sensor = make_sensor(scene);
+  const RunResult r =
+      run_open_loop(scene, plant, *sensor, CommandSchedule({CommandRow{0.0, {}}, CommandRow{0.05, {}}}));
+  EXPECT_EQ(r.summary.sensed_point_pairs, 0);
+  EXPECT_EQ(r.summary.sensed_point_missed, 6);
+  EXPECT_FALSE(r.summary.sensed_point_error_rms_m);
 }
 
 }  // namespace

@@ -61,6 +61,16 @@ nlohmann::json summary_json(const Scene& scene, const RunSummary& summary, const
   j["heading_turned_rad"] = summary.heading_turned_rad;
   j["drive_saturated_fraction"] = summary.drive_saturated_fraction;
   j["steer_saturated_fraction"] = summary.steer_saturated_fraction;
+  if (scene.sensor.kind == SensorKind::Raycast) {
+    // The ring's discretisation error against the true nearest points
+    // (RunSummary); raycast runs only.
+    j["sensed_point_error_rms_m"] = or_null(summary.sensed_point_error_rms_m);
+    j["sensed_point_error_max_m"] = or_null(summary.sensed_point_error_max_m);
+    j["sensed_range_error_rms_m"] = or_null(summary.sensed_range_error_rms_m);
+    j["sensed_range_error_max_m"] = or_null(summary.sensed_range_error_max_m);
+    j["sensed_point_pairs"] = summary.sensed_point_pairs;
+    j["sensed_point_missed"] = summary.sensed_point_missed;
+  }
   j["duration_s"] = scene.duration_s;
   j["control_period_s"] = scene.control_period_s;
   j["settings"] = settings;

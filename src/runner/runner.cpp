@@ -6,6 +6,7 @@
 #include "model/angle.hpp"
 #include "model/feasible_accel.hpp"
 #include "model/numerical_fault.hpp"
+#include "runner/exact_sensor.hpp"
 
 namespace trike {
 
@@ -72,6 +73,16 @@ RunResult run_loop(const Scene& scene, Plant& plant, ObstacleSensor& sensor, Com
   };
 
   long long drive_saturated_periods = 0, steer_saturated_periods = 0;
+  // The true nearest points beside a raycast ring's, to measure its
+  // discretisation error (RunSummary::sensed_point_error_*). Evaluated on the
+  // side: the controller still gets only the ring's points.
+  std::optional<ExactSensor> truth;
+  std::vector<geometry::PlanarObstacle> shapes;
+  if (scene.sensor.kind == SensorKind::Raycast && !scene.obstacles.empty()) {
+    truth.emplace(scene.obstacles, scene.sensor.range_m);
+    for (const Obstacle& o : scene.obstacles) shapes.push_back(geometry::planar_obstacle(o));
+  }
+  double sensed_error_sq = 0.0, range_error_sq = 0.0;
   for (long long k = 0; !ended; ++k) {
     const double t = static_cast<double>(k) * dt;
     PlanarState state;
@@ -130,6 +141,41 @@ RunResult run_loop(const Scene& scene, Plant& plant, ObstacleSensor& sensor, Com
         nearest_obstacle_clearance(footprint, state.position_m, state.heading_rad, scene.obstacles);
     if (nearest_obstacle) row.clearance_m = nearest_obstacle->clearance_m;
     if (const SensedPoint* p = nearest_point(points)) row.sensed = *p;
+    if (truth) {
+      // Both lists are in obstacle-index order, at most one point per obstacle.
+      std::size_t j = 0;
+      for (const SensedPoint& exact : truth->sense(state)) {
+        while (j < points.size() && points[j].obstacle_index < exact.obstacle_index) ++j;
+        if (j == points.size() || points[j].obstacle_index != exact.obstacle_index) {
+          ++summary.sensed_point_missed;
+          continue;
+        }
+        // Where the CM is equidistant from two features of one obstacle (the
+        // U trap's axis) its nearest point is not unique and the exact
+        // sensor picks one. The reference is the nearest point seen from the
+        // CM nudged by kTieBreak_m toward the ring's hit: the feature on the
+        // hit's side of a tie; elsewhere within kTieBreak_m of the exact
+        // sensor's point (the nearest point moves no more than the CM, away
+        // from ties).
+        constexpr double kTieBreak_m = 1e-6;
+        const std::size_t o = static_cast<std::size_t>(exact.obstacle_index);
+        const Vec2 toward_hit = points[j].point_m - state.position_m;
+        const Vec2 reference_m =
+            toward_hit.norm() > 0.0
+                ? closest_point_on_shape(scene.obstacles[o], shapes[o],
+                                         state.position_m + kTieBreak_m * toward_hit.normalized())
+                      .point_m
+                : exact.point_m;
+        const double error_m = (points[j].point_m - reference_m).norm();
+        sensed_error_sq += error_m * error_m;
+        ++summary.sensed_point_pairs;
+        summary.sensed_point_error_max_m = std::max(summary.sensed_point_error_max_m.value_or(0.0), error_m);
+        const double range_error_m = points[j].range_m - exact.range_m;
+        range_error_sq += range_error_m * range_error_m;
+        summary.sensed_range_error_max_m =
+            std::max(summary.sensed_range_error_max_m.value_or(0.0), std::abs(range_error_m));
+      }
+    }
 
     // Outcome checks on the state at t, in order of precedence.
     const double distance_to_goal_m = (state.position_m - scene.goal_position_m).norm();
@@ -211,6 +257,10 @@ RunResult run_loop(const Scene& scene, Plant& plant, ObstacleSensor& sensor, Com
   if (summary.steps > 0) {
     summary.drive_saturated_fraction = static_cast<double>(drive_saturated_periods) / summary.steps;
     summary.steer_saturated_fraction = static_cast<double>(steer_saturated_periods) / summary.steps;
+  }
+  if (summary.sensed_point_pairs > 0) {
+    summary.sensed_point_error_rms_m = std::sqrt(sensed_error_sq / summary.sensed_point_pairs);
+    summary.sensed_range_error_rms_m = std::sqrt(range_error_sq / summary.sensed_point_pairs);
   }
   if (infeasible_rows > 0) summary.infeasible_accel_rms_mps2 = std::sqrt(infeasible_sq / infeasible_rows);
   if (!result.rows.empty()) {

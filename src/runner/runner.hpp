@@ -77,6 +77,23 @@ struct RunSummary {
   // (ActuatorPeriod::drive_saturated, steer_saturated); 0 without steps.
   double drive_saturated_fraction = 0.0;
   double steer_saturated_fraction = 0.0;
+  // The discretisation error of range sensing (raycast runs only; null with
+  // the exact sensor or when nothing was compared): per control period and
+  // per obstacle that both the ring and the exact sensor see within range,
+  // |ring's nearest hit on it - its true nearest surface point to the CM|
+  // (the exact sensor's answer at the same state). An obstacle seen by one
+  // and not the other is not compared; sensed_point_missed counts the
+  // (period, obstacle) pairs the exact sensor sees and the ring does not.
+  // Where the true nearest point is not unique (a CM equidistant from two
+  // features, as on the U trap's axis) the tie is broken toward the ring's
+  // hit (runner.cpp). The range error (ring's range - true range, >= 0
+  // without noise) needs no reference point.
+  std::optional<double> sensed_point_error_rms_m;
+  std::optional<double> sensed_point_error_max_m;
+  std::optional<double> sensed_range_error_rms_m;
+  std::optional<double> sensed_range_error_max_m;  // of |ring's range - true range|
+  int sensed_point_pairs = 0;   // (period, obstacle) pairs compared
+  int sensed_point_missed = 0;  // seen by the exact sensor, missed by every ray
 };
 
 inline constexpr double kReversalDeadBand_mps = 1e-3;
