@@ -76,21 +76,42 @@ RangeRing::RangeRing(std::shared_ptr<const RayCaster> caster, const RangeRingSet
   if (settings.rays < 1) throw InputError("sensor.rays: must be at least 1");
   if (!(settings.range_m > 0.0)) throw InputError("sensor.range_m: must be positive");
   if (!(settings.noise_std_m >= 0.0)) throw InputError("sensor.noise_std_m: must be non-negative");
+  if (!(settings.beam_width_deg >= 0.0 && settings.beam_width_deg <= 360.0 / settings.rays))
+    throw InputError("sensor.beam_width_deg: must lie in [0, 360 / rays]");
+  if (settings.beam_rays < 1 || settings.beam_rays % 2 == 0)
+    throw InputError("sensor.beam_rays: must be an odd integer >= 1");
+  if (!(settings.dropout_probability >= 0.0 && settings.dropout_probability < 1.0))
+    throw InputError("sensor.dropout_probability: must lie in [0, 1)");
 }
 
 std::vector<SensedPoint> RangeRing::sense(const PlanarState& state) {
   const Eigen::Vector3d origin(state.position_m.x(), state.position_m.y(), settings_.sensor_height_m);
   closest_.clear();
   const double step_rad = 2.0 * std::numbers::pi / settings_.rays;
+  const double beam_width_rad = settings_.beam_width_deg * std::numbers::pi / 180.0;
   for (int k = 0; k < settings_.rays; ++k) {
     const double angle = state.heading_rad + k * step_rad;
-    const Eigen::Vector3d dir(std::cos(angle), std::sin(angle), 0.0);
+    Eigen::Vector3d dir(std::cos(angle), std::sin(angle), 0.0);
     auto hit = caster_->cast(origin, dir, settings_.range_m);
+    // The cone's other sub-rays; the centre ray above is cast exactly as a
+    // ring without a cone casts it, so beam_rays = 1 changes nothing.
+    const int half = settings_.beam_rays / 2;
+    for (int j = -half; j <= half && half > 0; ++j) {
+      if (j == 0) continue;
+      const double sub_angle = angle + j * (beam_width_rad / (settings_.beam_rays - 1));
+      const Eigen::Vector3d sub_dir(std::cos(sub_angle), std::sin(sub_angle), 0.0);
+      auto sub_hit = caster_->cast(origin, sub_dir, settings_.range_m);
+      if (sub_hit && (!hit || sub_hit->distance_m < hit->distance_m)) {
+        hit = sub_hit;
+        dir = sub_dir;
+      }
+    }
     if (!hit) continue;
     if (settings_.noise_std_m > 0.0) {
       hit->distance_m = std::clamp(hit->distance_m + settings_.noise_std_m * noise_(rng_), 0.0, settings_.range_m);
       hit->point_m = origin + hit->distance_m * dir;
     }
+    if (settings_.dropout_probability > 0.0 && dropout_(rng_) < settings_.dropout_probability) continue;
     const size_t i = static_cast<size_t>(hit->obstacle_index);
     if (closest_.size() <= i) closest_.resize(i + 1);
     if (!closest_[i] || hit->distance_m < closest_[i]->distance_m) closest_[i] = hit;
@@ -113,6 +134,9 @@ nlohmann::json raycast_sensor_settings_json(const RangeRingSettings& s) {
           {"rays", s.rays},
           {"range_m", s.range_m},
           {"noise_std_m", s.noise_std_m},
+          {"beam_width_deg", s.beam_width_deg},
+          {"beam_rays", s.beam_rays},
+          {"dropout_probability", s.dropout_probability},
           {"seed", s.seed},
           {"sensor_height_m", s.sensor_height_m}};
 }

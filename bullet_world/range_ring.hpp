@@ -94,13 +94,25 @@ struct RangeRingSettings {
   int rays = 24;
   double range_m = 6.0;
   double noise_std_m = 0.0;
+  // Each ring direction as a cone of this full width (degrees), sampled by
+  // beam_rays sub-rays spread evenly edge to edge; the cone's return is the
+  // nearest sub-ray hit (an ultrasonic ranger reports its first echo).
+  double beam_width_deg = 0.0;
+  int beam_rays = 1;  // odd, so the centre ray is always one of them
+  double dropout_probability = 0.0;  // each return lost with this probability
   unsigned seed = 1;
   double sensor_height_m = 0.15;  // ring height above the ground
 };
 
 class RangeRing : public ObstacleSensor {
  public:
-  // Throws InputError for rays < 1, range_m <= 0 or noise_std_m < 0.
+  // Throws InputError for rays < 1, range_m <= 0, noise_std_m < 0, a
+  // beam_width_deg outside [0, 360 / rays], an even or non-positive
+  // beam_rays, or a dropout_probability outside [0, 1).
+  // Random draws, from one generator seeded by `seed`, per sense() call and
+  // ring direction in ring order, for each direction whose cone returns a hit:
+  // first the noise draw (only when noise_std_m > 0), then the dropout draw
+  // (only when dropout_probability > 0). A lost return still consumes both.
   RangeRing(std::shared_ptr<const RayCaster> caster, const RangeRingSettings& settings);
   std::vector<SensedPoint> sense(const PlanarState& state) override;
   const RangeRingSettings& settings() const { return settings_; }
@@ -110,6 +122,7 @@ class RangeRing : public ObstacleSensor {
   RangeRingSettings settings_;
   std::mt19937_64 rng_;
   std::normal_distribution<double> noise_{0.0, 1.0};
+  std::uniform_real_distribution<double> dropout_{0.0, 1.0};
   std::vector<std::optional<RayHit>> closest_;  // per obstacle, reused
 };
 

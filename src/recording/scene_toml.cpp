@@ -133,6 +133,9 @@ std::string scene_to_toml(const Scene& s) {
   o << "rays = " << s.sensor.rays << "\n";
   o << "range_m = " << f(s.sensor.range_m) << "\n";
   o << "noise_std_m = " << f(s.sensor.noise_std_m) << "\n";
+  o << "beam_width_deg = " << f(s.sensor.beam_width_deg) << "\n";
+  o << "beam_rays = " << s.sensor.beam_rays << "\n";
+  o << "dropout_probability = " << f(s.sensor.dropout_probability) << "\n";
   o << "seed = " << s.sensor.seed << "\n";
   return o.str();
 }

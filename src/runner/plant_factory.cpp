@@ -19,6 +19,9 @@ RangeRingSettings range_ring_settings(const Scene& scene) {
   s.rays = scene.sensor.rays;
   s.range_m = scene.sensor.range_m;
   s.noise_std_m = scene.sensor.noise_std_m;
+  s.beam_width_deg = scene.sensor.beam_width_deg;
+  s.beam_rays = scene.sensor.beam_rays;
+  s.dropout_probability = scene.sensor.dropout_probability;
   s.seed = scene.sensor.seed;
   s.sensor_height_m = scene.bullet.cm_height_m;
   return s;
@@ -110,6 +113,9 @@ nlohmann::json plant_settings_json(const std::string& name, const Scene& scene) 
   if (scene.sensor.kind == SensorKind::Raycast) {
     j["sensor"]["rays"] = scene.sensor.rays;
     j["sensor"]["noise_std_m"] = scene.sensor.noise_std_m;
+    j["sensor"]["beam_width_deg"] = scene.sensor.beam_width_deg;
+    j["sensor"]["beam_rays"] = scene.sensor.beam_rays;
+    j["sensor"]["dropout_probability"] = scene.sensor.dropout_probability;
     j["sensor"]["seed"] = scene.sensor.seed;
   }
   if (const PlantDescriptor* d = find_plant_descriptor(name)) j[name] = d->settings_json(scene);

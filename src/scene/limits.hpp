@@ -17,6 +17,7 @@ inline constexpr std::size_t kMaxPolygonVertices = 1'000;     // an obstacle's v
 inline constexpr long long kMaxSubstepsPerPeriod = 10'000;    // control_period_s / exact.substep_s (bullet.physics_step_s)
 inline constexpr long long kMaxSubsteps = 100'000'000;        // duration_s / exact.substep_s (bullet.physics_step_s)
 inline constexpr int kMaxRays = 3600;                         // sensor.rays
+inline constexpr int kMaxBeamRays = 101;                      // sensor.beam_rays, per ring direction
 inline constexpr int kMaxSolverIterations = 10'000;           // bullet.solver_iterations
 inline constexpr std::uintmax_t kMaxInputFileBytes = 16u << 20;  // a scene or sweep file, 16 MiB
 // Physical range of the scene's geometry: every coordinate (start, goal,

@@ -26,6 +26,9 @@ struct SensorSettings {
   int rays = 24;
   double range_m = 6.0;
   double noise_std_m = 0.0;  // Gaussian range noise (raycast)
+  double beam_width_deg = 0.0;       // cone width of each ring direction (raycast)
+  int beam_rays = 1;                 // odd sub-rays sampling the cone (raycast)
+  double dropout_probability = 0.0;  // chance a return is lost (raycast)
   unsigned seed = 1;
 };
 

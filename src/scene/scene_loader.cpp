@@ -308,6 +308,21 @@ std::optional<SceneIssue> find_issue(const Scene& s) {
   if (auto m = too_long(s.sensor.range_m)) return issue("sensor.range_m", *m);
   if (!non_negative(s.sensor.noise_std_m))
     return issue("sensor.noise_std_m", "expected a number >= 0, got " + format_number(s.sensor.noise_std_m));
+  // Cones wider than the ring's spacing would overlap their neighbours, so
+  // one obstacle would answer for two directions.
+  if (!(s.sensor.beam_width_deg >= 0.0 && s.sensor.beam_width_deg <= 360.0 / s.sensor.rays))
+    return issue("sensor.beam_width_deg", "expected a width in [0, 360 / rays = " +
+                                              format_number(360.0 / s.sensor.rays) + "] degrees, got " +
+                                              format_number(s.sensor.beam_width_deg));
+  if (s.sensor.beam_rays % 2 == 0 || s.sensor.beam_rays > kMaxBeamRays)
+    return issue("sensor.beam_rays", "expected an odd integer in [1, " + std::to_string(kMaxBeamRays) + "], got " +
+                                         std::to_string(s.sensor.beam_rays));
+  if (s.sensor.beam_width_deg > 0.0 && s.sensor.beam_rays == 1)
+    return issue("sensor.beam_width_deg", "a cone of " + format_number(s.sensor.beam_width_deg) +
+                                              " degrees needs sensor.beam_rays >= 3 to sample it, got 1");
+  if (!(s.sensor.dropout_probability >= 0.0 && s.sensor.dropout_probability < 1.0))
+    return issue("sensor.dropout_probability",
+                 "expected a probability in [0, 1), got " + format_number(s.sensor.dropout_probability));
   return std::nullopt;
 }
 
@@ -703,12 +718,16 @@ Scene read_scene(const toml::table& root, const std::string& file, const std::st
     if (auto v = r.number(*t, "exact", "substep_s")) s.exact.substep_s = *v;
   }
   if (auto t = r.table(root, "", "sensor")) {
-    r.check_keys(*t, "sensor", {"kind", "rays", "range_m", "noise_std_m", "seed"});
+    r.check_keys(*t, "sensor", {"kind", "rays", "range_m", "noise_std_m", "beam_width_deg", "beam_rays",
+                                   "dropout_probability", "seed"});
     if (auto c = r.choice(*t, "sensor", "kind", {"exact", "raycast"}))
       s.sensor.kind = *c == 0 ? SensorKind::Exact : SensorKind::Raycast;
     if (auto v = r.integer(*t, "sensor", "rays", 1)) s.sensor.rays = static_cast<int>(*v);
     if (auto v = r.number(*t, "sensor", "range_m")) s.sensor.range_m = *v;
     if (auto v = r.number(*t, "sensor", "noise_std_m")) s.sensor.noise_std_m = *v;
+    if (auto v = r.number(*t, "sensor", "beam_width_deg")) s.sensor.beam_width_deg = *v;
+    if (auto v = r.integer(*t, "sensor", "beam_rays", 1)) s.sensor.beam_rays = static_cast<int>(*v);
+    if (auto v = r.number(*t, "sensor", "dropout_probability")) s.sensor.dropout_probability = *v;
     if (auto v = r.integer(*t, "sensor", "seed", 0)) s.sensor.seed = static_cast<unsigned>(*v);
   }
 
