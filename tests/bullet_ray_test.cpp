@@ -161,6 +161,122 @@ TEST(RangeRing, RejectsBadSettings) {
   EXPECT_THROW(make_raycast_sensor(scene), InputError);
 }
 
+// A wall whose face is the line x = 2 m, 10 m long, seen from the origin
+// through the scene's ObstacleRayWorld (triangle meshes: the cast is closed
+// form, exact to round-off).
+std::vector<Obstacle> wall_at_x2() {
+  Obstacle w;
+  w.shape = ObstacleKind::Wall;
+  w.from_m = Vec2(2.2, -5.0);
+  w.to_m = Vec2(2.2, 5.0);
+  w.thickness_m = 0.4;
+  return {w};
+}
+
+TEST(RangeRing, ConeReturnsTheSubRayNearestTheWallNormal) {
+  RangeRingSettings settings;
+  settings.rays = 1;
+  settings.beam_width_deg = 40.0;
+  settings.beam_rays = 5;  // sub-rays at -20, -10, 0, +10, +20 degrees off the centre
+  PlanarState facing;
+  facing.heading_rad = 17.0 * std::numbers::pi / 180.0;  // the centre ray is 17 degrees off the normal
+  const double deg = std::numbers::pi / 180.0;
+  // Without a cone the single ray meets the wall at 2 / cos 17deg.
+  RangeRingSettings thin = settings;
+  thin.beam_width_deg = 0.0;
+  thin.beam_rays = 1;
+  const auto centre = make_raycast_sensor(wall_at_x2(), 0.5, thin)->sense(facing);
+  ASSERT_EQ(centre.size(), 1u);
+  EXPECT_NEAR(centre[0].range_m, 2.0 / std::cos(17.0 * deg), 1e-9);
+  // The cone's sub-rays lie at -3, 7, 17, 27, 37 degrees off the normal; the
+  // nearest return is the one closest to the normal, 2 / cos 3deg, hit at
+  // (2, -2 tan 3deg): shorter than the centre ray's, longer than the true
+  // nearest point's 2 m.
+  const auto cone = make_raycast_sensor(wall_at_x2(), 0.5, settings)->sense(facing);
+  ASSERT_EQ(cone.size(), 1u);
+  EXPECT_NEAR(cone[0].range_m, 2.0 / std::cos(3.0 * deg), 1e-9);
+  EXPECT_NEAR(cone[0].point_m.x(), 2.0, 1e-9);
+  EXPECT_NEAR(cone[0].point_m.y(), -2.0 * std::tan(3.0 * deg), 1e-9);
+  // 9 sub-rays over 34 degrees, 4.25 degrees apart, put the edge one on the
+  // normal: the cone then reads the true nearest distance.
+  RangeRingSettings normal = settings;
+  normal.beam_width_deg = 34.0;
+  normal.beam_rays = 9;
+  const auto on_normal = make_raycast_sensor(wall_at_x2(), 0.5, normal)->sense(facing);
+  ASSERT_EQ(on_normal.size(), 1u);
+  EXPECT_NEAR(on_normal[0].range_m, 2.0, 1e-9);
+}
+
+TEST(RangeRing, ZeroDropoutAndNoConeLeaveTheNoisyReadingsBitIdentical) {
+  // The defaults against the keys written out at their neutral values, with
+  // noise on so that the generator is in use: every reading equal, bit for bit.
+  Scene scene = two_obstacle_scene();
+  scene.sensor.rays = 24;
+  scene.sensor.noise_std_m = 0.05;
+  Scene explicit_keys = scene;
+  explicit_keys.sensor.dropout_probability = 0.0;
+  explicit_keys.sensor.beam_width_deg = 0.0;
+  explicit_keys.sensor.beam_rays = 1;
+  auto a = make_raycast_sensor(scene), b = make_raycast_sensor(explicit_keys);
+  PlanarState pose;
+  for (int k = 0; k < 200; ++k) {
+    pose.position_m = Vec2(0.01 * k, 0.005 * k);
+    pose.heading_rad = 0.03 * k;
+    const auto pa = a->sense(pose), pb = b->sense(pose);
+    ASSERT_EQ(pa.size(), pb.size());
+    for (size_t i = 0; i < pa.size(); ++i) {
+      EXPECT_EQ(pa[i].range_m, pb[i].range_m);
+      EXPECT_EQ(pa[i].point_m, pb[i].point_m);
+      EXPECT_EQ(pa[i].obstacle_index, pb[i].obstacle_index);
+    }
+  }
+}
+
+TEST(RangeRing, DropoutLosesTheStatedFractionReproducibly) {
+  RangeRingSettings settings;
+  settings.rays = 1;  // one direction, one wall: at most one return per reading
+  settings.dropout_probability = 0.3;
+  settings.noise_std_m = 0.01;
+  settings.seed = 11;
+  auto ring_a = make_raycast_sensor(wall_at_x2(), 0.5, settings);
+  auto ring_b = make_raycast_sensor(wall_at_x2(), 0.5, settings);
+  PlanarState facing;
+  const int n = 20000;
+  int lost = 0;
+  for (int k = 0; k < n; ++k) {
+    const auto a = ring_a->sense(facing), b = ring_b->sense(facing);
+    ASSERT_EQ(a.size(), b.size());  // same seed, same losses
+    if (!a.empty()) {
+      EXPECT_EQ(a[0].range_m, b[0].range_m);  // and the same noise
+    }
+    lost += a.empty();
+  }
+  // Each reading is an independent Bernoulli(p) loss, so the count is
+  // binomial: mean n p = 6000, sigma sqrt(n p (1 - p)) = 64.8. Five sigma
+  // would be exceeded by chance with probability 6e-7 per seed.
+  const double p = settings.dropout_probability;
+  const double sigma = std::sqrt(n * p * (1.0 - p));
+  EXPECT_NEAR(lost, n * p, 5.0 * sigma);
+  RecordProperty("lost_of_20000", std::to_string(lost));
+}
+
+TEST(RangeRing, RejectsBadConeAndDropoutSettings) {
+  RangeRingSettings settings;
+  settings.rays = 24;
+  settings.beam_rays = 3;
+  settings.beam_width_deg = 15.1;  // wider than the 15 degree spacing
+  EXPECT_THROW(make_raycast_sensor(wall_at_x2(), 0.5, settings), InputError);
+  settings.beam_width_deg = 15.0;
+  EXPECT_NO_THROW(make_raycast_sensor(wall_at_x2(), 0.5, settings));
+  settings.beam_rays = 4;
+  EXPECT_THROW(make_raycast_sensor(wall_at_x2(), 0.5, settings), InputError);
+  settings.beam_rays = 3;
+  settings.dropout_probability = 1.0;
+  EXPECT_THROW(make_raycast_sensor(wall_at_x2(), 0.5, settings), InputError);
+  settings.dropout_probability = -0.1;
+  EXPECT_THROW(make_raycast_sensor(wall_at_x2(), 0.5, settings), InputError);
+}
+
 // Bullet's own rayTest in the plant's world, filtered to obstacles only.
 TEST(BulletRayCaster, SeesThroughTheRobotAndIgnoresTheGround) {
   Scene scene = two_obstacle_scene();

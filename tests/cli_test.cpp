@@ -65,6 +65,20 @@ class Cli : public ::testing::Test {
     return 1 + static_cast<int>(std::count(all.begin(), all.begin() + static_cast<long>(at), '\n'));
   }
 
+  // Fig. 5.7a sensed by the ray ring with the given extra [sensor] lines, run
+  // for 30 s on the thesis plant; returns trajectory.csv's bytes.
+  std::string raycast_trajectory(const std::string& name, const std::string& sensor_lines) {
+    std::string text = read_text(kScenes + "/fig5_7a.toml");
+    const std::string from = "duration_s = 200.0";
+    text.replace(text.find(from), from.size(), "duration_s = 30.0");
+    text += "\n[sensor]\nkind = \"raycast\"\n" + sensor_lines;
+    const fs::path scene = write(name + ".toml", text);
+    const fs::path out = dir_ / name;
+    const Result r = trike("run " + quoted(scene.string()) + " --plant thesis --out " + quoted(out.string()));
+    EXPECT_EQ(r.status, 0) << r.err;
+    return read_text(out / "trajectory.csv");
+  }
+
   fs::path dir_;
 };
 
@@ -135,6 +149,21 @@ TEST_F(Cli, OutThatIsAFileIsBadInput) {
   const Result r = trike("run " + kScenes + "/fig5_1a.toml --out " + quoted(file.string()));
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("not a directory"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, SensorRealismIsSeededAndItsNeutralValuesChangeNothing) {
+  const std::string plain = raycast_trajectory("plain", "noise_std_m = 0.02\n");
+  // The new keys at their neutral values: the same bytes as without them.
+  EXPECT_EQ(raycast_trajectory("neutral", "noise_std_m = 0.02\nbeam_width_deg = 0.0\nbeam_rays = 1\n"
+                                                 "dropout_probability = 0.0\n"),
+            plain);
+  // Cone, dropout and noise together: one seed, one trajectory, byte for byte.
+  const std::string realism = "noise_std_m = 0.02\nbeam_width_deg = 10.0\nbeam_rays = 5\ndropout_probability = 0.2\n";
+  const std::string first = raycast_trajectory("first", realism + "seed = 3\n");
+  EXPECT_EQ(raycast_trajectory("again", realism + "seed = 3\n"), first);
+  EXPECT_NE(first, plain);
+  // Another seed draws other losses, so the run differs.
+  EXPECT_NE(raycast_trajectory("other_seed", realism + "seed = 4\n"), first);
 }
 
 TEST_F(Cli, RunWritesTrajectorySummaryAndSceneThenReplayReadsTheTrajectory) {

@@ -312,6 +312,9 @@ void expect_same_scene(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.sensor.rays, b.sensor.rays);
   EXPECT_EQ(a.sensor.range_m, b.sensor.range_m);
   EXPECT_EQ(a.sensor.noise_std_m, b.sensor.noise_std_m);
+  EXPECT_EQ(a.sensor.beam_width_deg, b.sensor.beam_width_deg);
+  EXPECT_EQ(a.sensor.beam_rays, b.sensor.beam_rays);
+  EXPECT_EQ(a.sensor.dropout_probability, b.sensor.dropout_probability);
   EXPECT_EQ(a.sensor.seed, b.sensor.seed);
 }
 
@@ -340,6 +343,7 @@ TEST(SceneToml, NonDefaultValuesRoundTrip) {
           "residual_threshold_m2ps2 = 1.5e-7\nfriction = 0.7\nwheel_shape = \"cylinder\"\n"
           "cm_height_m = 0.21\nobstacle_height_m = 1.25\n"
           "[sensor]\nkind = \"raycast\"\nrays = 72\nrange_m = 3.3\nnoise_std_m = 0.01\nseed = 42\n"
+          "beam_width_deg = 4.7\nbeam_rays = 7\ndropout_probability = 0.15000000000000002\n"
           "[robot]\nframe_mass_kg = 21.3\nfront_wheel_steer_inertia_kgm2 = 0.00123\n"
           "[expect]\noutcome = \"trapped\"\nmin_clearance_m = [0.1, 0.30000000000000004]\n",
       "odd.toml");
@@ -348,6 +352,8 @@ TEST(SceneToml, NonDefaultValuesRoundTrip) {
   EXPECT_EQ(again.name, "odd \"name\"");
   EXPECT_EQ(again.description, "line one\nline two");
   EXPECT_EQ(again.sensor.seed, 42u);
+  EXPECT_EQ(again.sensor.beam_rays, 7);
+  EXPECT_EQ(again.sensor.dropout_probability, 0.15000000000000002);
   EXPECT_EQ(again.robot.front_wheel_steer_inertia_kgm2, 0.00123);
   EXPECT_LT(again.robot.frame_yaw_inertia_kgm2, 0.0);  // still derived
 }
