@@ -115,7 +115,9 @@ class OutputSafety : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("trike_output_safety_" + std::string(info->name()));
+    // The process id keeps two suites run at once on one machine out of each other's directories.
+    dir_ = fs::temp_directory_path() /
+           ("trike_output_safety_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     // 24 runs of 4 s on two cheap plants: long enough to be killed mid-way.
