@@ -78,12 +78,7 @@ Scene two_obstacle_scene() {
 // round-off (Bullet's cylinder casts stop at GJK's 1e-3 m tolerance, tested
 // below).
 std::unique_ptr<ObstacleSensor> cylinder_ring(const Scene& scene) {
-  RangeRingSettings settings;
-  settings.rays = scene.sensor.rays;
-  settings.range_m = scene.sensor.range_m;
-  settings.noise_std_m = scene.sensor.noise_std_m;
-  settings.seed = scene.sensor.seed;
-  settings.sensor_height_m = scene.bullet.cm_height_m;
+  const RangeRingSettings settings = range_ring_settings(scene);
   return std::make_unique<RangeRing>(
       std::make_shared<const CylinderRayCaster>(scene_cylinders(scene.obstacles, scene.bullet.obstacle_height_m)),
       settings);

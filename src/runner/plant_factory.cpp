@@ -12,7 +12,6 @@
 
 namespace trike {
 
-namespace {
 #if TRIKE_HAVE_BULLET
 RangeRingSettings range_ring_settings(const Scene& scene) {
   RangeRingSettings s;
@@ -28,6 +27,7 @@ RangeRingSettings range_ring_settings(const Scene& scene) {
 }
 #endif
 
+namespace {
 std::string joined_plant_names() {
   std::string s;
   for (const auto& n : plant_names()) s += (s.empty() ? "" : ", ") + n;

@@ -24,11 +24,16 @@ std::unique_ptr<Plant> make_plant(const std::string& name, const Scene& scene);
 // The scene's sensor ([sensor] kind): exact geometry, or the raycast ring.
 std::unique_ptr<ObstacleSensor> make_sensor(const Scene& scene);
 
+struct RangeRingSettings;  // bullet_world/range_ring.hpp
+
 // The raycast sensor of the scene for any plant ([sensor] rays, range_m,
-// noise_std_m, seed; the ring sits at bullet.cm_height_m): the exact cylinder
-// caster over the scene's obstacles (bullet_world/range_ring.hpp). Defined
-// in builds with Bullet (TRIKE_WITH_BULLET).
+// noise_std_m, beam_width_deg, beam_rays, dropout_probability, seed; the ring
+// sits at bullet.cm_height_m): rays cast by Bullet through a static world of
+// the scene's obstacles (bullet_world/obstacle_ray_world.hpp). Defined in
+// builds with Bullet (TRIKE_WITH_BULLET), as is the next.
 std::unique_ptr<ObstacleSensor> make_raycast_sensor(const Scene& scene);
+// The ring's settings read from the scene's [sensor] table, the one mapping.
+RangeRingSettings range_ring_settings(const Scene& scene);
 // Its settings for summary.json "settings".
 nlohmann::json raycast_sensor_settings_json(const Scene& scene);
 
